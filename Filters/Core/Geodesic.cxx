@@ -12,15 +12,26 @@
 #endif
 
 #include <algorithm>
+#include <exception>
+#include <string>
+#include <thread>
 #include <numeric>
 
 namespace meshseg
 {
 
-GeodesicSolver::GeodesicSolver(const Points& points, const Triangles& F, GeodesicMethod method)
+GeodesicSolver::GeodesicSolver(
+  const Points& points, const Triangles& F, GeodesicMethod method, int threads)
   : Kind(method)
   , V(points)
 {
+  if (threads < 0)
+  {
+    throw Error("GeodesicSolver: threads must be >= 0 (0 = automatic), got " +
+      std::to_string(threads));
+  }
+  this->Threads = threads > 0 ? threads
+                              : (std::thread::hardware_concurrency() >= 2 ? 2 : 1);
   Topo = std::make_unique<TriMeshTopology>(V, F);
   switch (method)
   {
@@ -32,7 +43,11 @@ GeodesicSolver::GeodesicSolver(const Points& points, const Triangles& F, Geodesi
       break;
     case GeodesicMethod::Heat:
 #if MESHSEG_HAVE_HEAT
-      Heat = std::make_unique<HeatGeodesicSolver>(V, F);
+    {
+      HeatGeodesicOptions options;
+      options.threads = this->Threads;
+      Heat = std::make_unique<HeatGeodesicSolver>(V, F, options);
+    }
 #else
       throw Error("the heat method is not available in this build");
 #endif
@@ -171,6 +186,85 @@ void GeodesicSolver::Compute(const std::vector<Index>& sources, std::vector<doub
   }
   ReportProgress(progress, 1.0);
 #endif
+}
+
+void GeodesicSolver::ComputeMany(const std::vector<std::vector<Index>>& sourceSets,
+  const std::function<void(std::size_t, const std::vector<double>&)>& consume,
+  ProgressCallback progress)
+{
+  const Index nv = Topo->NumVertices();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const std::vector<Index>& sources : sourceSets)
+  {
+    ValidateGeodesicQuery(sources, nv, inf);
+  }
+  const std::size_t n = sourceSets.size();
+  ReportProgress(progress, 0.0);
+#if MESHSEG_HAVE_HEAT
+  if (Heat)
+  {
+    // Groups of `Threads` blocks of kBlock sets; the blocks of a group are
+    // solved concurrently, then handed out in order.
+    constexpr std::size_t kBlock = 16;
+    const std::size_t threads = static_cast<std::size_t>(this->Threads);
+    std::vector<std::vector<std::vector<Index>>> blocks(threads);
+    std::vector<std::vector<std::vector<double>>> results(threads);
+    std::vector<std::exception_ptr> failed(threads);
+    for (std::size_t first = 0; first < n; first += kBlock * threads)
+    {
+      std::size_t used = 0;
+      for (std::size_t t = 0; t < threads; ++t)
+      {
+        const std::size_t lo = std::min(n, first + t * kBlock);
+        const std::size_t hi = std::min(n, lo + kBlock);
+        blocks[t].assign(sourceSets.begin() + static_cast<std::ptrdiff_t>(lo),
+          sourceSets.begin() + static_cast<std::ptrdiff_t>(hi));
+        used += hi > lo ? 1 : 0;
+      }
+      auto solve = [this, &blocks, &results, &failed](std::size_t t) {
+        try
+        {
+          this->Heat->ComputeMany(blocks[t], results[t]);
+        }
+        catch (...)
+        {
+          failed[t] = std::current_exception();
+        }
+      };
+      std::vector<std::thread> workers;
+      for (std::size_t t = 1; t < used; ++t)
+      {
+        workers.emplace_back(solve, t);
+      }
+      solve(0);
+      for (std::thread& w : workers)
+      {
+        w.join();
+      }
+      for (std::size_t t = 0; t < used; ++t)
+      {
+        if (failed[t])
+        {
+          std::rethrow_exception(failed[t]);
+        }
+        for (std::size_t k = 0; k < results[t].size(); ++k)
+        {
+          consume(first + t * kBlock + k, results[t][k]);
+        }
+      }
+      ReportProgress(progress, static_cast<double>(std::min(n, first + kBlock * threads)) / n);
+    }
+    ReportProgress(progress, 1.0);
+    return;
+  }
+#endif
+  std::vector<double> distance;
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    this->Compute(sourceSets[j], distance);
+    consume(j, distance);
+    ReportProgress(progress, static_cast<double>(j + 1) / n);
+  }
 }
 
 } // namespace meshseg

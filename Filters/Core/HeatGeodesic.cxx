@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <cstring>
+#include <exception>
+#include <thread>
 #include <utility>
 #include <cmath>
 #include <limits>
@@ -179,6 +182,88 @@ void RefineLongEdges(const Points& V, const Triangles& F, double maxLength, Inde
       }
     }
     T.swap(next);
+  }
+}
+// Solves A X = B in place for a block of m right-hand sides stored row-major
+// in x (n rows of m values), with A = P^T L D L^T P factorised by
+// Eigen::SimplicialLDLT (L unit lower triangular, stored without its
+// diagonal in compressed columns). Eigen's own solve takes one column at a
+// time and so reads the whole factor once per right-hand side; here each
+// entry of L is read once per block and applied to m contiguous values.
+// Every column goes through the same operations in the same order whatever
+// m is, so a set's result does not depend on the block it was solved in.
+template <class Chol>
+void SolveLDLT(const Chol& chol, std::vector<double>& x, Index n, Index m, std::vector<double>& y)
+{
+  const std::size_t rowBytes = sizeof(double) * static_cast<std::size_t>(m);
+  y.resize(static_cast<std::size_t>(n) * m);
+  const auto& perm = chol.permutationP().indices();
+  const auto& permInv = chol.permutationPinv().indices();
+  if (perm.size() > 0)
+  {
+    for (Index i = 0; i < n; ++i) // y = P x
+    {
+      std::memcpy(y.data() + static_cast<std::size_t>(perm[i]) * m,
+        x.data() + static_cast<std::size_t>(i) * m, rowBytes);
+    }
+  }
+  else
+  {
+    y = x;
+  }
+  const auto& L = chol.matrixL().nestedExpression();
+  const auto* outer = L.outerIndexPtr();
+  const auto* nnz = L.innerNonZeroPtr(); // null when compressed
+  const auto* inner = L.innerIndexPtr();
+  const double* value = L.valuePtr();
+  auto end = [&](Index j) { return nnz ? outer[j] + nnz[j] : outer[j + 1]; };
+  for (Index j = 0; j < n; ++j) // L z = y (forward, column oriented)
+  {
+    const double* yj = y.data() + static_cast<std::size_t>(j) * m;
+    for (auto p = outer[j]; p < end(j); ++p)
+    {
+      double* yi = y.data() + static_cast<std::size_t>(inner[p]) * m;
+      const double l = value[p];
+      for (Index c = 0; c < m; ++c)
+      {
+        yi[c] -= l * yj[c];
+      }
+    }
+  }
+  const auto& D = chol.vectorD();
+  for (Index j = 0; j < n; ++j)
+  {
+    double* yj = y.data() + static_cast<std::size_t>(j) * m;
+    const double d = D[j];
+    for (Index c = 0; c < m; ++c)
+    {
+      yj[c] /= d;
+    }
+  }
+  for (Index j = n - 1; j >= 0; --j) // L^T w = z (backward, dot products)
+  {
+    double* yj = y.data() + static_cast<std::size_t>(j) * m;
+    for (auto p = outer[j]; p < end(j); ++p)
+    {
+      const double* yi = y.data() + static_cast<std::size_t>(inner[p]) * m;
+      const double l = value[p];
+      for (Index c = 0; c < m; ++c)
+      {
+        yj[c] -= l * yi[c];
+      }
+    }
+  }
+  if (permInv.size() > 0)
+  {
+    for (Index i = 0; i < n; ++i) // x = P^-1 w
+    {
+      std::memcpy(x.data() + static_cast<std::size_t>(permInv[i]) * m,
+        y.data() + static_cast<std::size_t>(i) * m, rowBytes);
+    }
+  }
+  else
+  {
+    x = y;
   }
 }
 } // namespace
@@ -423,20 +508,75 @@ HeatGeodesicSolver::HeatGeodesicSolver(
     }
     return chol;
   };
-  SpMat heat = buildMatrix(this->T, true, 1);
+  // The systems are independent: with threads != 1 they are factorised
+  // concurrently (each by one thread, so the factors do not depend on it).
+  std::vector<std::pair<SpMat, const char*>> systems;
+  systems.emplace_back(buildMatrix(this->T, true, 1), "heat system");
+  if (opts.boundary == BoundaryCondition::Average)
+  {
+    systems.emplace_back(buildMatrix(this->T, true, 1 | 4), "Dirichlet heat system");
+  }
+  systems.emplace_back(buildMatrix(1.0, false, 1 | 2), "Poisson system");
+  lap = std::vector<Eigen::Triplet<double>>();
   this->SecondsAssembly = SecondsSince(start);
   ReportProgress(progress, 0.35);
 
   start = Clock::now();
-  this->HeatNeumann = factorize(heat, "heat system");
-  heat = SpMat();
-  ReportProgress(progress, 0.65);
-  if (opts.boundary == BoundaryCondition::Average)
+  std::vector<std::unique_ptr<Cholesky>> factors(systems.size());
+  const unsigned hardware = std::thread::hardware_concurrency();
+  const bool parallel = opts.threads > 1 || (opts.threads == 0 && hardware >= 2);
+  if (parallel)
   {
-    this->HeatDirichlet = factorize(buildMatrix(this->T, true, 1 | 4), "Dirichlet heat system");
-    ReportProgress(progress, 0.8);
+    std::vector<std::exception_ptr> failed(systems.size());
+    std::vector<std::thread> workers;
+    for (std::size_t k = 1; k < systems.size(); ++k)
+    {
+      workers.emplace_back([&, k]() {
+        try
+        {
+          factors[k] = factorize(systems[k].first, systems[k].second);
+        }
+        catch (...)
+        {
+          failed[k] = std::current_exception();
+        }
+      });
+    }
+    try
+    {
+      factors[0] = factorize(systems[0].first, systems[0].second);
+    }
+    catch (...)
+    {
+      failed[0] = std::current_exception();
+    }
+    for (std::thread& w : workers)
+    {
+      w.join();
+    }
+    for (const std::exception_ptr& e : failed)
+    {
+      if (e)
+      {
+        std::rethrow_exception(e);
+      }
+    }
   }
-  this->Poisson = factorize(buildMatrix(1.0, false, 1 | 2), "Poisson system");
+  else
+  {
+    for (std::size_t k = 0; k < systems.size(); ++k)
+    {
+      factors[k] = factorize(systems[k].first, systems[k].second);
+      systems[k].first = SpMat();
+      ReportProgress(progress, 0.35 + 0.6 * static_cast<double>(k + 1) / systems.size());
+    }
+  }
+  this->HeatNeumann = std::move(factors.front());
+  this->Poisson = std::move(factors.back());
+  if (systems.size() == 3)
+  {
+    this->HeatDirichlet = std::move(factors[1]);
+  }
   this->SecondsFactor = SecondsSince(start);
   ReportProgress(progress, 1.0);
 }
@@ -444,103 +584,146 @@ HeatGeodesicSolver::HeatGeodesicSolver(
 //------------------------------------------------------------------------------
 void HeatGeodesicSolver::Compute(const std::vector<Index>& sources, std::vector<double>& distance) const
 {
-  if (sources.empty())
-  {
-    throw Error("HeatGeodesicSolver: at least one source vertex is needed.");
-  }
-  for (Index s : sources)
-  {
-    if (s < 0 || s >= this->NV)
-    {
-      throw Error("HeatGeodesicSolver: source vertex " + std::to_string(s) +
-        " is out of range (the mesh has " + std::to_string(this->NV) + " vertices).");
-    }
-  }
-  const Index nv = this->NVI; // internal vertices (input ones first)
+  std::vector<std::vector<double>> out;
+  this->ComputeMany({ sources }, out);
+  distance.swap(out[0]);
+}
 
-  // Heat step (M + tL) u = delta.
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv);
-  for (Index s : sources)
+//------------------------------------------------------------------------------
+void HeatGeodesicSolver::ComputeMany(const std::vector<std::vector<Index>>& sourceSets,
+  std::vector<std::vector<double>>& distances) const
+{
+  for (const std::vector<Index>& sources : sourceSets)
   {
-    rhs[s] = 1.0;
-  }
-  Eigen::VectorXd u = this->HeatNeumann->solve(rhs);
-  if (this->HeatDirichlet)
-  {
-    for (Index i = 0; i < nv; ++i)
+    if (sources.empty())
     {
-      if (this->OnBoundary[i])
+      throw Error("HeatGeodesicSolver: at least one source vertex is needed.");
+    }
+    for (Index s : sources)
+    {
+      if (s < 0 || s >= this->NV)
       {
-        rhs[i] = 0.0;
+        throw Error("HeatGeodesicSolver: source vertex " + std::to_string(s) +
+          " is out of range (the mesh has " + std::to_string(this->NV) + " vertices).");
       }
     }
-    u = 0.5 * (u + this->HeatDirichlet->solve(rhs));
   }
+  distances.resize(sourceSets.size());
+  const Index nv = this->NVI; // internal vertices (input ones first)
+  // Blocks of up to kBlock right-hand sides, stored row-major (vertex i's
+  // values of the block's sets are contiguous). 16 keeps a block's rows in
+  // cache lines while the factors stream by; beyond it the gain is small.
+  constexpr Index kBlock = 16;
+  std::vector<double> rhs, u, tmp, b;
+  for (std::size_t first = 0; first < sourceSets.size(); first += kBlock)
+  {
+    const Index m = static_cast<Index>(std::min<std::size_t>(kBlock, sourceSets.size() - first));
+    const std::size_t size = static_cast<std::size_t>(nv) * m;
 
-  // Right-hand side -div X of the Poisson step, X = -grad u / |grad u|, per
-  // face with vertices i, j, k (corners 0, 1, 2) and cotangents ci, cj, ck:
-  //   |grad u|^2 = (ck (uj-ui)^2 + ci (uk-uj)^2 + cj (ui-uk)^2) / (2A)
-  //   (Dirichlet energy identity), and, since grad u . (pj - pi) = uj - ui,
-  //   -div_i X = 1/(2|grad u|) (ck (uj - ui) + cj (uk - ui))   (CACM eq. 4).
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(nv);
-  const Index nGood = static_cast<Index>(this->FaceInv2A.size());
-  const Index* fv = this->FaceV.data();
-  const double* fc = this->FaceCot.data();
-  for (Index g = 0; g < nGood; ++g, fv += 3, fc += 3)
-  {
-    const double ui = u[fv[0]];
-    const double uj = u[fv[1]];
-    const double uk = u[fv[2]];
-    // Differences scaled by their largest magnitude: X is invariant under
-    // this scaling, and it keeps |grad u|^2 from underflowing when u itself
-    // is tiny (u ~ 1e-160 squared would be 0 in double precision).
-    double dij = uj - ui;
-    double djk = uk - uj;
-    double dki = ui - uk;
-    const double dmax = std::max(std::abs(dij), std::max(std::abs(djk), std::abs(dki)));
-    if (!(dmax > 0.0) || !std::isfinite(dmax))
+    // Heat step (M + tL) u = delta.
+    rhs.assign(size, 0.0);
+    for (Index j = 0; j < m; ++j)
     {
-      continue; // flat heat (e.g. a component without source): X = 0
+      for (Index s : sourceSets[first + j])
+      {
+        rhs[static_cast<std::size_t>(s) * m + j] = 1.0;
+      }
     }
-    dij /= dmax;
-    djk /= dmax;
-    dki /= dmax;
-    const double g2 = this->FaceInv2A[g] * (fc[2] * dij * dij + fc[0] * djk * djk + fc[1] * dki * dki);
-    if (!(g2 > 0.0) || !std::isfinite(g2))
+    u = rhs;
+    SolveLDLT(*this->HeatNeumann, u, nv, m, tmp);
+    if (this->HeatDirichlet)
     {
-      continue; // round-off on a badly shaped triangle (without iDT)
+      for (Index i = 0; i < nv; ++i)
+      {
+        if (this->OnBoundary[i])
+        {
+          std::fill_n(rhs.begin() + static_cast<std::ptrdiff_t>(i) * m, m, 0.0);
+        }
+      }
+      SolveLDLT(*this->HeatDirichlet, rhs, nv, m, tmp);
+      for (std::size_t k = 0; k < size; ++k)
+      {
+        u[k] = 0.5 * (u[k] + rhs[k]);
+      }
     }
-    const double s = 0.5 / std::sqrt(g2);
-    b[fv[0]] += s * (fc[2] * dij - fc[1] * dki);
-    b[fv[1]] += s * (fc[0] * djk - fc[2] * dij);
-    b[fv[2]] += s * (fc[1] * dki - fc[0] * djk);
-  }
-  for (Index p : this->Pinned)
-  {
-    if (p >= 0)
-    {
-      b[p] = 0.0;
-    }
-  }
-  for (Index i = 0; i < nv; ++i)
-  {
-    if (this->Pinned[this->Component[i]] < 0)
-    {
-      b[i] = 0.0; // massless vertex (identity row)
-    }
-  }
-  const Eigen::VectorXd phi = this->Poisson->solve(b);
 
+    // Right-hand side -div X of the Poisson step, X = -grad u / |grad u|, per
+    // face with vertices i, j, k (corners 0, 1, 2) and cotangents ci, cj, ck:
+    //   |grad u|^2 = (ck (uj-ui)^2 + ci (uk-uj)^2 + cj (ui-uk)^2) / (2A)
+    //   (Dirichlet energy identity), and, since grad u . (pj - pi) = uj - ui,
+    //   -div_i X = 1/(2|grad u|) (ck (uj - ui) + cj (uk - ui))   (CACM eq. 4).
+    b.assign(size, 0.0);
+    const Index nGood = static_cast<Index>(this->FaceInv2A.size());
+    const Index* fv = this->FaceV.data();
+    const double* fc = this->FaceCot.data();
+    for (Index g = 0; g < nGood; ++g, fv += 3, fc += 3)
+    {
+      const double* ui = u.data() + static_cast<std::size_t>(fv[0]) * m;
+      const double* uj = u.data() + static_cast<std::size_t>(fv[1]) * m;
+      const double* uk = u.data() + static_cast<std::size_t>(fv[2]) * m;
+      double* bi = b.data() + static_cast<std::size_t>(fv[0]) * m;
+      double* bj = b.data() + static_cast<std::size_t>(fv[1]) * m;
+      double* bk = b.data() + static_cast<std::size_t>(fv[2]) * m;
+      for (Index c = 0; c < m; ++c)
+      {
+        // Differences scaled by their largest magnitude: X is invariant
+        // under this scaling, and it keeps |grad u|^2 from underflowing when
+        // u itself is tiny (u ~ 1e-160 squared would be 0 in double precision).
+        double dij = uj[c] - ui[c];
+        double djk = uk[c] - uj[c];
+        double dki = ui[c] - uk[c];
+        const double dmax = std::max(std::abs(dij), std::max(std::abs(djk), std::abs(dki)));
+        if (!(dmax > 0.0) || !std::isfinite(dmax))
+        {
+          continue; // flat heat (e.g. a component without source): X = 0
+        }
+        dij /= dmax;
+        djk /= dmax;
+        dki /= dmax;
+        const double g2 =
+          this->FaceInv2A[g] * (fc[2] * dij * dij + fc[0] * djk * djk + fc[1] * dki * dki);
+        if (!(g2 > 0.0) || !std::isfinite(g2))
+        {
+          continue; // round-off on a badly shaped triangle (without iDT)
+        }
+        const double s = 0.5 / std::sqrt(g2);
+        bi[c] += s * (fc[2] * dij - fc[1] * dki);
+        bj[c] += s * (fc[0] * djk - fc[2] * dij);
+        bk[c] += s * (fc[1] * dki - fc[0] * djk);
+      }
+    }
+    for (Index i = 0; i < nv; ++i)
+    {
+      // Pinned vertices (right-hand side 0) and massless ones (identity rows).
+      const Index p = this->Pinned[this->Component[i]];
+      if (p < 0 || p == i)
+      {
+        std::fill_n(b.begin() + static_cast<std::ptrdiff_t>(i) * m, m, 0.0);
+      }
+    }
+    SolveLDLT(*this->Poisson, b, nv, m, tmp);
+
+    for (Index j = 0; j < m; ++j)
+    {
+      this->ShiftToDistance(sourceSets[first + j], b.data() + j, m, distances[first + j]);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void HeatGeodesicSolver::ShiftToDistance(const std::vector<Index>& sources, const double* phi,
+  Index stride, std::vector<double>& distance) const
+{
   // Shift per component: mean of phi over its sources -> 0.
   std::vector<double> shift(static_cast<size_t>(this->NComponents), 0.0);
   std::vector<Index> count(static_cast<size_t>(this->NComponents), 0);
-  std::vector<unsigned char> isSource(static_cast<size_t>(nv), 0);
+  std::vector<unsigned char> isSource(static_cast<size_t>(this->NVI), 0);
   for (Index s : sources)
   {
     if (!isSource[s])
     {
       isSource[s] = 1;
-      shift[this->Component[s]] += phi[s];
+      shift[this->Component[s]] += phi[static_cast<std::size_t>(s) * stride];
       ++count[this->Component[s]];
     }
   }
@@ -566,7 +749,7 @@ void HeatGeodesicSolver::Compute(const std::vector<Index>& sources, std::vector<
     }
     else
     {
-      distance[i] = std::max(0.0, phi[i] - shift[c]);
+      distance[i] = std::max(0.0, phi[static_cast<std::size_t>(i) * stride] - shift[c]);
     }
   }
 }

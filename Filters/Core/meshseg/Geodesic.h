@@ -30,6 +30,8 @@
 #include "meshseg/Topology.h"
 #include "meshseg/Types.h"
 
+#include <cstddef>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -61,9 +63,14 @@ public:
    * @param[in] V      #V by 3 vertex positions.
    * @param[in] F      #F by 3 triangles.
    * @param[in] method the method used by every Compute.
+   * @param[in] threads threads for the precomputation and ComputeMany (Heat:
+   *                   concurrent factorisations and blocks); 0 = automatic
+   *                   (two on a machine with two cores or more), 1 = none.
+   *                   Results do not depend on it.
    * @throws meshseg::Error on invalid input (see TriMeshTopology).
    */
-  GeodesicSolver(const Points& V, const Triangles& F, GeodesicMethod method = GeodesicMethod::Exact);
+  GeodesicSolver(const Points& V, const Triangles& F, GeodesicMethod method = GeodesicMethod::Exact,
+    int threads = 0);
   ~GeodesicSolver();
   GeodesicSolver(const GeodesicSolver&) = delete;
   GeodesicSolver& operator=(const GeodesicSolver&) = delete;
@@ -83,11 +90,26 @@ public:
     std::vector<Index>* nearestSource = nullptr,
     double maxDistance = std::numeric_limits<double>::infinity(), ProgressCallback progress = {});
 
+  /**
+   * Distance fields of several source sets, each as Compute(set) gives it,
+   * handed to consume(j, distance) in the order of the sets (the vector is
+   * reused between calls). Heat solves blocks of sets together
+   * (HeatGeodesicSolver::ComputeMany; several times cheaper per set on large
+   * meshes), up to `threads` blocks at a time; the other methods solve one set
+   * after the other. progress gets the fraction of sets done; returning
+   * false throws Aborted.
+   * @throws meshseg::Error for an empty or invalid set.
+   */
+  void ComputeMany(const std::vector<std::vector<Index>>& sourceSets,
+    const std::function<void(std::size_t, const std::vector<double>&)>& consume,
+    ProgressCallback progress = {});
+
   GeodesicMethod Method() const { return Kind; }
   const TriMeshTopology& Topology() const { return *Topo; }
 
 private:
   GeodesicMethod Kind;
+  int Threads = 1; // resolved thread count (>= 1)
   Points V;
   std::unique_ptr<TriMeshTopology> Topo;
   std::unique_ptr<DijkstraGeodesicSolver> Dijkstra;

@@ -120,6 +120,13 @@ struct HeatGeodesicOptions
 
   /// Tolerances of the intrinsic Delaunay flips.
   IntrinsicDelaunayOptions delaunay;
+
+  /// Threads for the factorisations: the heat and Poisson systems (and the
+  /// Dirichlet one) are independent and are factorised concurrently when
+  /// threads != 1. 0 (default) = automatic: two when the machine has two
+  /// cores or more. The result does not depend on it (each factorisation is
+  /// computed by one thread in a fixed order).
+  int threads = 0;
 };
 
 /**
@@ -163,6 +170,19 @@ public:
    */
   void Compute(const std::vector<Index>& sources, std::vector<double>& distance) const;
 
+  /**
+   * Several Compute calls at once: distances[j] is, bit for bit, what
+   * Compute(sourceSets[j], ...) gives (Compute is this with one set). The
+   * sets share every pass over the Cholesky factors (the triangular solves
+   * take all right-hand sides together), which makes a set several times
+   * cheaper than a separate call on large meshes, where the solves are
+   * bound by reading the factors from memory. Const and thread-safe: calls
+   * on one solver may run concurrently.
+   * @throws meshseg::Error when a set is empty or holds an invalid id.
+   */
+  void ComputeMany(const std::vector<std::vector<Index>>& sourceSets,
+    std::vector<std::vector<double>>& distances) const;
+
   /// Number of (input) vertices.
   Index NumberOfVertices() const { return this->NV; }
   /// Number of vertices added by Options::refineLongEdges.
@@ -197,6 +217,10 @@ public:
 private:
   using SpMat = Eigen::SparseMatrix<double>;
   using Cholesky = Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>>;
+
+  // distance = phi (stride apart in memory) shifted to 0 at the sources.
+  void ShiftToDistance(const std::vector<Index>& sources, const double* phi, Index stride,
+    std::vector<double>& distance) const;
 
   Index NV = 0;  // input vertices (the first NV internal vertices)
   Index NVI = 0; // internal vertices (input + refinement)
