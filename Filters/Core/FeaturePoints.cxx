@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <queue>
+#include <utility>
 #include <string>
 
 namespace meshseg
@@ -20,6 +23,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Fields kept in memory for the Voronoi weighting up to this many bytes;
 /// beyond, they are recomputed (see FeaturePoints.h).
 constexpr std::size_t kFieldBudgetBytes = std::size_t(256) << 20;
+
+/// Share of the progress range of Sampled mode given to the sampling (the
+/// rest goes to the distance fields).
+constexpr double kSamplingShare = 0.2;
 
 /// Vertices of the components that have faces, as CSR by component.
 struct ComponentLists
@@ -143,6 +150,51 @@ void AverageAll(GeodesicSolver& solver, const ComponentLists& cl, FeaturePointRe
   }
 }
 
+/// Edge-graph distances for farthest-point sampling, updated incrementally:
+/// each new source relaxes only the vertices it is nearer to than every
+/// source before it, so k samples cost about #V log k relaxations in all.
+class IncrementalDijkstra
+{
+public:
+  explicit IncrementalDijkstra(const TriMeshTopology& topo)
+    : Topo(topo)
+    , Distance(static_cast<std::size_t>(topo.NumVertices()), kInf)
+  {
+  }
+  void Add(Index source)
+  {
+    using Item = std::pair<double, Index>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    this->Distance[source] = 0.0;
+    heap.emplace(0.0, source);
+    while (!heap.empty())
+    {
+      const Item top = heap.top();
+      heap.pop();
+      if (top.first > this->Distance[top.second])
+      {
+        continue;
+      }
+      const IndexRange ring = this->Topo.OneRing(top.second);
+      const IndexRange edges = this->Topo.OneRingEdges(top.second);
+      for (Index i = 0; i < ring.size(); ++i)
+      {
+        const double d = top.first + this->Topo.EdgeLength(edges[i]);
+        if (d < this->Distance[ring[i]])
+        {
+          this->Distance[ring[i]] = d;
+          heap.emplace(d, ring[i]);
+        }
+      }
+    }
+  }
+  const std::vector<double>& Distances() const { return this->Distance; }
+
+private:
+  const TriMeshTopology& Topo;
+  std::vector<double> Distance;
+};
+
 /// Mode Sampled: farthest-point samples, Voronoi-area weights, symmetry.
 void AverageSampled(GeodesicSolver& solver, const Points& V, const ComponentLists& cl, int k,
   FeaturePointResult& out, const ProgressCallback& progress)
@@ -152,10 +204,28 @@ void AverageSampled(GeodesicSolver& solver, const Points& V, const ComponentList
   const Index nv = topo.NumVertices();
   const std::vector<Index>& comp = topo.VertexComponents();
 
-  // Per component: number of samples wanted (clamped), and the next sample.
-  std::vector<Index> want(cl.NumComponents, 0), next(cl.NumComponents, -1);
+  // argmax over a component of a field, ties by id; -1 when the maximum is
+  // not > 0 (every vertex is on a sample).
+  auto farthest = [&](Index c, const std::vector<double>& f) {
+    double best = -1.0;
+    Index arg = -1;
+    for (const Index* q = cl.Begin(c); q != cl.Begin(c) + cl.Size(c); ++q)
+    {
+      if (f[*q] > best)
+      {
+        best = f[*q];
+        arg = *q;
+      }
+    }
+    return best > 0.0 ? arg : Index(-1);
+  };
+
+  // 1. Farthest-point sampling by edge-graph distance (see FeaturePoints.h):
+  //    start per component at the vertex nearest to its area-weighted
+  //    centroid, first sample = farthest from it, then farthest from all.
+  std::vector<Index> want(cl.NumComponents, 0);
   Index rounds = 0;
-  std::vector<Index> sources;
+  IncrementalDijkstra fromStart(topo);
   for (Index c = 0; c < cl.NumComponents; ++c)
   {
     if (!cl.HasFaces[c])
@@ -164,7 +234,6 @@ void AverageSampled(GeodesicSolver& solver, const Points& V, const ComponentList
     }
     want[c] = std::min<Index>(k, cl.Size(c));
     rounds = std::max(rounds, want[c]);
-    // Start vertex: nearest to the area-weighted centroid (ties by id).
     Eigen::RowVector3d centroid = Eigen::RowVector3d::Zero();
     double wsum = 0.0;
     for (const Index* q = cl.Begin(c); q != cl.Begin(c) + cl.Size(c); ++q)
@@ -185,113 +254,100 @@ void AverageSampled(GeodesicSolver& solver, const Points& V, const ComponentList
         start = *q;
       }
     }
-    sources.push_back(start);
+    fromStart.Add(start);
   }
   if (rounds == 0)
   {
     return; // only isolated vertices
   }
-
-  const std::size_t fieldBytes = sizeof(float) * static_cast<std::size_t>(rounds) * nv;
-  const bool keepFields = fieldBytes <= kFieldBudgetBytes;
-  const double totalSolves = 1.0 + rounds + (keepFields ? 0.0 : rounds);
-  double solvesDone = 0.0;
-
-  std::vector<double> d;
   ReportProgress(progress, 0.0);
-  solver.Compute(sources, d);
-  solvesDone += 1.0;
-
-  // argmax over a component of a field (finite or +inf values), ties by id;
-  // returns -1 when the maximum is not > 0 (everything covered).
-  auto farthest = [&](Index c, const std::vector<double>& f) {
-    double best = -1.0;
-    Index arg = -1;
-    for (const Index* q = cl.Begin(c); q != cl.Begin(c) + cl.Size(c); ++q)
+  // sets[i]: the samples of round i, one per component that still samples;
+  // sampleOf[i * nc + c]: the vertex of sample i of component c (-1 if none).
+  std::vector<std::vector<Index>> sets;
+  std::vector<Index> sampleOf;
+  {
+    IncrementalDijkstra fromSamples(topo);
+    std::vector<Index> next(cl.NumComponents, -1);
+    for (Index c = 0; c < cl.NumComponents; ++c)
     {
-      const double x = std::isnan(f[*q]) ? -1.0 : f[*q];
-      if (x > best)
+      if (want[c] > 0)
       {
-        best = x;
-        arg = *q;
+        next[c] = farthest(c, fromStart.Distances());
+        if (next[c] < 0)
+        {
+          next[c] = cl.Begin(c)[0]; // all at distance 0 from the start
+        }
       }
     }
-    return best > 0.0 ? arg : Index(-1);
-  };
-  for (Index c = 0; c < cl.NumComponents; ++c)
-  {
-    if (want[c] > 0)
+    for (Index i = 0; i < rounds; ++i)
     {
-      next[c] = farthest(c, d);
-      if (next[c] < 0)
+      ReportProgress(progress, kSamplingShare * i / rounds);
+      std::vector<Index> set;
+      sampleOf.resize(sampleOf.size() + cl.NumComponents, -1);
+      for (Index c = 0; c < cl.NumComponents; ++c)
       {
-        next[c] = cl.Begin(c)[0]; // all at distance 0 from the start
+        if (next[c] >= 0)
+        {
+          set.push_back(next[c]);
+          sampleOf[static_cast<std::size_t>(i) * cl.NumComponents + c] = next[c];
+          out.SampleVertices.push_back(next[c]);
+          fromSamples.Add(next[c]);
+        }
+      }
+      if (set.empty())
+      {
+        sampleOf.resize(sampleOf.size() - cl.NumComponents);
+        break;
+      }
+      sets.push_back(std::move(set));
+      for (Index c = 0; c < cl.NumComponents; ++c)
+      {
+        next[c] = (next[c] >= 0 && i + 1 < want[c]) ? farthest(c, fromSamples.Distances()) : -1;
       }
     }
   }
+  const Index roundsRun = static_cast<Index>(sets.size());
 
-  // Sample rounds. minDist/label: distance to / index of the nearest sample
-  // (strict improvement, so ties go to the earlier sample).
+  // 2. The samples' distance fields with the solver's method, all at once
+  //    (Heat solves them in blocks). label: index of the nearest sample
+  //    (strict improvement, so ties go to the earlier sample).
+  const std::size_t fieldBytes = sizeof(float) * static_cast<std::size_t>(roundsRun) * nv;
+  const bool keepFields = fieldBytes <= kFieldBudgetBytes;
   std::vector<double> minDist(nv, kInf);
   std::vector<Index> label(nv, -1);
   std::vector<float> fields;
   if (keepFields)
   {
-    fields.resize(static_cast<std::size_t>(rounds) * nv);
+    fields.resize(static_cast<std::size_t>(roundsRun) * nv);
   }
-  // sampleOf[i * nc + c]: vertex of sample i of component c (-1 if none).
-  std::vector<Index> sampleOf(static_cast<std::size_t>(rounds) * cl.NumComponents, -1);
-  std::vector<Index> roundsUsed(cl.NumComponents, 0);
-  Index roundsRun = 0;
-  for (Index i = 0; i < rounds; ++i)
-  {
-    sources.clear();
-    for (Index c = 0; c < cl.NumComponents; ++c)
-    {
-      if (next[c] >= 0 && roundsUsed[c] < want[c])
+  auto inSet = [&](std::size_t i, Index v) {
+    return !topo.IsIsolated(v) && sampleOf[i * cl.NumComponents + comp[v]] >= 0;
+  };
+  // Progress: sampling, then the fields (two passes when not kept).
+  const double share = (1.0 - kSamplingShare) * (keepFields ? 1.0 : 0.5);
+  solver.ComputeMany(
+    sets,
+    [&](std::size_t i, const std::vector<double>& d) {
+      for (Index v = 0; v < nv; ++v)
       {
-        sources.push_back(next[c]);
-        sampleOf[static_cast<std::size_t>(i) * cl.NumComponents + c] = next[c];
-        roundsUsed[c] = i + 1;
-        out.SampleVertices.push_back(next[c]);
+        if (!inSet(i, v))
+        {
+          continue;
+        }
+        if (keepFields)
+        {
+          fields[i * nv + v] = static_cast<float>(d[v]);
+        }
+        if (d[v] < minDist[v])
+        {
+          minDist[v] = d[v];
+          label[v] = static_cast<Index>(i);
+        }
       }
-      next[c] = -1;
-    }
-    if (sources.empty())
-    {
-      break;
-    }
-    roundsRun = i + 1;
-    ReportProgress(progress, solvesDone / totalSolves);
-    solver.Compute(sources, d);
-    solvesDone += 1.0;
-    for (Index v = 0; v < nv; ++v)
-    {
-      if (topo.IsIsolated(v) ||
-        sampleOf[static_cast<std::size_t>(i) * cl.NumComponents + comp[v]] < 0)
-      {
-        continue;
-      }
-      if (keepFields)
-      {
-        fields[static_cast<std::size_t>(i) * nv + v] = static_cast<float>(d[v]);
-      }
-      if (d[v] < minDist[v])
-      {
-        minDist[v] = d[v];
-        label[v] = i;
-      }
-    }
-    for (Index c = 0; c < cl.NumComponents; ++c)
-    {
-      if (roundsUsed[c] == i + 1 && roundsUsed[c] < want[c])
-      {
-        next[c] = farthest(c, minDist); // -1: every vertex is on a sample
-      }
-    }
-  }
+    },
+    [&progress, share](double x) { return progress ? progress(kSamplingShare + share * x) : true; });
 
-  // Voronoi-cell weights w[i * nc + c].
+  // 3. Voronoi-cell weights w[i * nc + c].
   std::vector<double> w(static_cast<std::size_t>(roundsRun) * cl.NumComponents, 0.0);
   for (Index v = 0; v < nv; ++v)
   {
@@ -302,41 +358,16 @@ void AverageSampled(GeodesicSolver& solver, const Points& V, const ComponentList
     }
   }
 
-  // A(p) = sum_s w_s d_s(p) / sum_s w_s (non-finite terms left out).
+  // 4. A(p) = sum_s w_s d_s(p) / sum_s w_s (non-finite terms left out).
   std::vector<double> sum(nv, 0.0), wsum(nv, 0.0);
-  for (Index i = 0; i < roundsRun; ++i)
-  {
-    const float* f = nullptr;
-    if (keepFields)
-    {
-      f = fields.data() + static_cast<std::size_t>(i) * nv;
-    }
-    else
-    {
-      sources.clear();
-      for (Index c = 0; c < cl.NumComponents; ++c)
-      {
-        const Index s = sampleOf[static_cast<std::size_t>(i) * cl.NumComponents + c];
-        if (s >= 0)
-        {
-          sources.push_back(s);
-        }
-      }
-      ReportProgress(progress, solvesDone / totalSolves);
-      solver.Compute(sources, d);
-      solvesDone += 1.0;
-    }
+  auto accumulate = [&](std::size_t i, const float* f, const double* d) {
     for (Index v = 0; v < nv; ++v)
     {
-      if (topo.IsIsolated(v))
+      if (!inSet(i, v))
       {
         continue;
       }
-      const std::size_t key = static_cast<std::size_t>(i) * cl.NumComponents + comp[v];
-      if (sampleOf[key] < 0)
-      {
-        continue;
-      }
+      const std::size_t key = i * cl.NumComponents + comp[v];
       const double dv = f ? static_cast<double>(f[v]) : d[v];
       if (std::isfinite(dv))
       {
@@ -344,6 +375,22 @@ void AverageSampled(GeodesicSolver& solver, const Points& V, const ComponentList
         wsum[v] += w[key];
       }
     }
+  };
+  if (keepFields)
+  {
+    for (Index i = 0; i < roundsRun; ++i)
+    {
+      accumulate(static_cast<std::size_t>(i), fields.data() + static_cast<std::size_t>(i) * nv, nullptr);
+    }
+  }
+  else
+  {
+    solver.ComputeMany(
+      sets,
+      [&](std::size_t i, const std::vector<double>& d) { accumulate(i, nullptr, d.data()); },
+      [&progress, share](double x) {
+        return progress ? progress(kSamplingShare + share * (1.0 + x)) : true;
+      });
   }
   for (Index v = 0; v < nv; ++v)
   {
@@ -358,7 +405,7 @@ FeaturePointResult ComputeFeaturePoints(const Points& V, const Triangles& F,
 {
   ValidateOptions(options);
   ReportProgress(progress, 0.0);
-  GeodesicSolver solver(V, F, options.Method);
+  GeodesicSolver solver(V, F, options.Method, options.NumberOfThreads);
   // Solver setup is counted as the first 5% (Heat factorisation).
   ProgressCallback rest;
   if (progress)

@@ -35,22 +35,31 @@
  *    distance field of p, exactly as in eq. (1). #V solves: O(#V^2) or worse,
  *    meant for small meshes and for measuring the Sampled mode.
  *  - Sampled (default): k = NumberOfSamples sources per component chosen by
- *    geodesic farthest-point sampling; each sample s is weighted by the area
- *    w_s of its geodesic Voronoi cell (the sum of the areas of the vertices
- *    whose nearest sample it is; ties go to the earlier sample), and by
- *    symmetry of the geodesic distance, geod(p, s) = geod(s, p),
+ *    farthest-point sampling; each sample s is weighted by the area w_s of
+ *    its geodesic Voronoi cell (the sum of the areas of the vertices whose
+ *    nearest sample it is, by the solver's distances; ties go to the earlier
+ *    sample), and by symmetry of the geodesic distance, geod(p, s) = geod(s, p),
  *        A(p) ~= sum_s w_s geod(s, p) / sum_s w_s.
- *    This is a quadrature of eq. (1) with the samples as nodes. k + 1 solves.
+ *    This is a quadrature of eq. (1) with the samples as nodes: k solves.
+ *    The sampling itself uses edge-graph (Dijkstra) distances, updated
+ *    incrementally (about #V log k relaxations for all k samples): the
+ *    samples are only quadrature nodes, so their exact positions matter
+ *    little, and knowing them all in advance lets the solver compute the k
+ *    fields together (Heat: in blocks sharing each pass over the Cholesky
+ *    factors, ~4x cheaper per field at 200k faces than one at a time; the
+ *    sampling with the solver's own distances needed one solve per sample,
+ *    in sequence). On the 38 PSB meshes this changed the mean 1 - Rand index
+ *    of the default segmentation by less than 0.005 (see the README).
  *    Start of the sampling (numbering independent): the vertex nearest (in
  *    Euclidean distance, ties by id) to the area-weighted centroid of the
- *    component is used to compute one distance field; the first sample is the
- *    vertex farthest from it (ties by id), so the sampling starts at an
- *    extremity. Each further sample is the vertex farthest from all samples
- *    so far (ties by smallest id); sampling of a component stops early when
- *    every vertex is at distance 0 of a sample.
+ *    component; the first sample is the vertex farthest from it (ties by
+ *    id), so the sampling starts at an extremity. Each further sample is the
+ *    vertex farthest from all samples so far (ties by smallest id); sampling
+ *    of a component stops early when every vertex is at distance 0 of a
+ *    sample.
  *    The k distance fields are kept (as float, 4 k #V bytes) to apply the
  *    final Voronoi weights; above 256 MiB they are recomputed instead
- *    (2k + 1 solves).
+ *    (2k solves).
  *  - Several components are processed in lock step: one solver call has one
  *    source in each component that still needs one (distances do not cross
  *    components), so the number of solver calls does not grow with the number
@@ -75,7 +84,7 @@ namespace meshseg
 enum class AverageGeodesicMode
 {
   All,    ///< every vertex is a source (faithful, #V solves)
-  Sampled ///< farthest-point samples with Voronoi-area weights (k + 1 solves)
+  Sampled ///< farthest-point samples with Voronoi-area weights (k solves)
 };
 
 /// Options of ComputeFeaturePoints (defaults documented per field).
@@ -105,6 +114,10 @@ struct FeaturePointOptions
   /// Exact vs Heat on the two 3322-face meshes: r = 0.9997 and 0.9995. Ignored by the overload that takes
   /// a prebuilt GeodesicSolver (the solver's method is used).
   GeodesicMethod Method = GeodesicMethod::Heat;
+  /// Threads of the geodesic solver built by ComputeFeaturePoints(V, F, ...)
+  /// (see GeodesicSolver): 0 = automatic, 1 = none. The result does not
+  /// depend on it. Ignored by the overload with a prebuilt solver.
+  int NumberOfThreads = 0;
 };
 
 /// Output of ComputeFeaturePoints (all per-vertex arrays have #V entries).
