@@ -180,8 +180,20 @@ int vtkMeshSegSeedSelection::RequestData(
       so.Radius = this->Radius;
       so.RadiusFactor = this->RadiusFactor;
       so.CentreRule = this->CentreRule;
-      result = meshseg::SelectSeeds(
-        topology, V, agd, feature, so, vtkMeshSegInternal::MakeProgress(this, 0.8, 1.0));
+      // The curvatures of the pipeline (vtkMeshSegCurvatures) when present:
+      // the centre rule then uses the same fit as the segmentation.
+      std::vector<double> kmin;
+      vtkDataArray* kminArray = input->GetPointData()->GetArray("MinimumCurvature");
+      if (kminArray && kminArray->GetNumberOfComponents() == 1)
+      {
+        kmin.resize(static_cast<std::size_t>(n));
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          kmin[static_cast<std::size_t>(i)] = kminArray->GetTuple1(i);
+        }
+      }
+      result = meshseg::SelectSeeds(topology, V, agd, feature, so,
+        vtkMeshSegInternal::MakeProgress(this, 0.8, 1.0), kmin.empty() ? nullptr : &kmin);
     }
     catch (const meshseg::Aborted&)
     {

@@ -46,7 +46,8 @@ PipelineResult RunPipeline(
     ComputeFeaturePoints(solver, V, options.FeaturePoints, SubRange(progress, 0.15, 0.75));
   const auto t3 = Clock::now();
   r.Seeds = SelectSeeds(topo, V, r.FeaturePoints.AverageGeodesicDistance,
-    r.FeaturePoints.FeaturePoint, options.Seeds, SubRange(progress, 0.75, 0.8));
+    r.FeaturePoints.FeaturePoint, options.Seeds, SubRange(progress, 0.75, 0.8),
+    &r.Curvature.MinCurvature);
   const auto t4 = Clock::now();
   // SegmentMesh needs at least one seed. When the selection returns none
   // (no candidate anywhere, e.g. an exactly symmetric shape), the centres of

@@ -191,9 +191,15 @@ Index HausdorffLuckyPoint(const Points& P, const std::vector<Index>& seeds,
 
 SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
   const std::vector<double>& averageGeodesic, const std::vector<unsigned char>& featurePoint,
-  const SeedOptions& options, const ProgressCallback& progress)
+  const SeedOptions& options, const ProgressCallback& progress,
+  const std::vector<double>* minCurvature)
 {
   ValidateOptions(options);
+  if (minCurvature && static_cast<Index>(minCurvature->size()) != topo.NumVertices())
+  {
+    throw Error("SelectSeeds: minCurvature has " + std::to_string(minCurvature->size()) +
+      " values for " + std::to_string(topo.NumVertices()) + " vertices");
+  }
   const Index nv = topo.NumVertices();
   if (V.rows() != nv)
   {
@@ -443,7 +449,11 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
       needCurvature = needCurvature || (taken[r] > 0 && !isSeed[runs[r].Centre]);
     }
     std::vector<double> kmin;
-    if (needCurvature)
+    if (needCurvature && minCurvature)
+    {
+      kmin = *minCurvature;
+    }
+    else if (needCurvature)
     {
       ProgressCallback sub;
       if (progress)

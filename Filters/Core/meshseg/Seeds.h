@@ -158,15 +158,20 @@ struct SeedResult
  *                            flags on isolated vertices are ignored).
  * @param[in] options         see SeedOptions.
  * @param[in] progress        optional; returning false throws meshseg::Aborted.
+ * @param[in] minCurvature    optional #V minimum principal curvatures for the
+ *                            centre rule (e.g. those a pipeline computed
+ *                            already); null: computed here with the default
+ *                            CurvatureOptions when the rule needs them.
  * @return seeds, roles, centres and the number of candidates.
  * @throws meshseg::Error on size mismatches, non-finite A or absurd options.
  *
  * Complexity: O(|T| * #seeds) for the selection, plus (CentreRule) one
- * curvature fit over the mesh and one Dijkstra per component.
+ * curvature fit over the mesh (unless given) and one Dijkstra per component.
  */
 SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
   const std::vector<double>& averageGeodesic, const std::vector<unsigned char>& featurePoint,
-  const SeedOptions& options = {}, const ProgressCallback& progress = {});
+  const SeedOptions& options = {}, const ProgressCallback& progress = {},
+  const std::vector<double>* minCurvature = nullptr);
 
 /**
  * One lucky-point step (eq. 5 as read in Seeds.h): the candidate of T'
