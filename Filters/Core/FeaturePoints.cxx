@@ -467,19 +467,48 @@ FeaturePointResult ComputeFeaturePoints(GeodesicSolver& solver, const Points& V,
       }
     }
   }
+  // Strict local maxima (eq. 2); exact ties as plateaus (see FeaturePoints.h).
+  std::vector<char> visited(static_cast<std::size_t>(nv), 0);
+  std::vector<Index> plateau;
   for (Index v = 0; v < nv; ++v)
   {
-    if (topo.IsIsolated(v))
+    if (topo.IsIsolated(v) || visited[v])
     {
       continue;
     }
     bool isMax = true;
+    bool tie = false;
     for (Index u : topo.OneRing(v))
     {
-      if (!(A[v] > A[u]))
+      if (A[u] > A[v])
       {
         isMax = false;
         break;
+      }
+      tie = tie || A[u] == A[v];
+    }
+    if (!isMax || !tie)
+    {
+      out.FeaturePoint[v] = isMax ? 1 : 0;
+      continue;
+    }
+    // Flood the plateau of A[v] from v (its smallest id, as v is the first
+    // of its vertices met); it is a maximum if no neighbour is larger.
+    plateau.assign(1, v);
+    visited[v] = 1;
+    for (std::size_t i = 0; i < plateau.size(); ++i)
+    {
+      for (Index u : topo.OneRing(plateau[i]))
+      {
+        if (A[u] > A[v])
+        {
+          isMax = false;
+        }
+        else if (A[u] == A[v] && !visited[u])
+        {
+          visited[u] = 1;
+          plateau.push_back(u);
+        }
       }
     }
     out.FeaturePoint[v] = isMax ? 1 : 0;

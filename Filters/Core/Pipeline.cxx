@@ -36,7 +36,7 @@ PipelineResult RunPipeline(
   PipelineResult r;
   ReportProgress(progress, 0.0);
   const auto t0 = Clock::now();
-  GeodesicSolver solver(V, F, options.FeaturePoints.Method);
+  GeodesicSolver solver(V, F, options.FeaturePoints.Method, options.FeaturePoints.NumberOfThreads);
   const TriMeshTopology& topo = solver.Topology();
   const auto t1 = Clock::now();
   ReportProgress(progress, 0.05);

@@ -2,6 +2,7 @@
 // Tests of meshseg::HeatGeodesicSolver (heat method, Crane et al. 2013) and
 // meshseg::IntrinsicTriangulation (intrinsic Delaunay flips).
 #include "meshseg/ExactGeodesic.h"
+#include "meshseg/Geodesic.h"
 #include "meshseg/HeatGeodesic.h"
 #include "meshseg/IntrinsicDelaunay.h"
 #include "meshseg/Topology.h"
@@ -19,6 +20,8 @@
 #include <random>
 #include <vector>
 
+using meshseg::GeodesicMethod;
+using meshseg::GeodesicSolver;
 using meshseg::HeatGeodesicOptions;
 using meshseg::HeatGeodesicSolver;
 using meshseg::Index;
@@ -621,6 +624,45 @@ TEST(HeatGeodesic, MultiSourceIsMinimumOfSingleSources)
   EXPECT_LT(maxDev, 3.0 * solver.MeanEdgeLength());
   EXPECT_LT(errMulti, 0.03);
   EXPECT_LT(errSingleMin, 0.03);
+}
+
+// Blocks of sets give bit for bit what single calls give (any block size,
+// any position in a block, factorised with one thread or two).
+TEST(HeatGeodesic, ComputeManyEqualsCompute)
+{
+  const Mesh m = BumpySphere(3, 0.1, 2);
+  HeatGeodesicOptions sequential;
+  sequential.threads = 1;
+  HeatGeodesicOptions parallel;
+  parallel.threads = 2;
+  HeatGeodesicSolver a(m.V, m.F, sequential);
+  HeatGeodesicSolver b(m.V, m.F, parallel);
+  std::vector<std::vector<Index>> sets;
+  for (Index j = 0; j < 21; ++j) // more than one block of 16
+  {
+    sets.push_back({ (37 * j) % static_cast<Index>(m.V.rows()) });
+  }
+  sets.push_back({ 3, 90, 400 });
+  std::vector<std::vector<double>> many;
+  b.ComputeMany(sets, many);
+  ASSERT_EQ(many.size(), sets.size());
+  std::vector<double> one;
+  for (std::size_t j = 0; j < sets.size(); ++j)
+  {
+    a.Compute(sets[j], one);
+    EXPECT_EQ(one, many[j]) << "set " << j;
+  }
+  EXPECT_THROW(a.ComputeMany({ { 0 }, {} }, many), meshseg::Error);
+  EXPECT_THROW(a.ComputeMany({ { static_cast<Index>(m.V.rows()) } }, many), meshseg::Error);
+  // Against the solver through the GeodesicSolver interface, in order.
+  GeodesicSolver g(m.V, m.F, GeodesicMethod::Heat, 2);
+  std::vector<std::size_t> order;
+  g.ComputeMany(sets, [&](std::size_t j, const std::vector<double>& d) {
+    order.push_back(j);
+    EXPECT_EQ(d, many[j]) << "set " << j;
+  });
+  ASSERT_EQ(order.size(), sets.size());
+  EXPECT_TRUE(std::is_sorted(order.begin(), order.end()));
 }
 
 TEST(HeatGeodesic, TwoComponents)

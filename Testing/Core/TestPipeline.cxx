@@ -151,18 +151,25 @@ TEST(Pipeline, StarfishMatchesParts)
     r.SecondsTotal, 1e-3 + 0.01 * r.SecondsTotal);
 }
 
-// DISABLED: fails at the seed stage, not in the segmentation. On this mesh
-// SelectSeeds (defaults of Seeds.h at the time of writing) returns 4
-// candidates and the seeds {(-1.5,-0.8,0) on the left ball, (0,0.27,0.12)
-// and (0.1,-0.3,-0.05) on the bar}: no seed on the right ball, so the
-// result has 2 segments and 1 - Rand index 0.128. With one seed per part
-// SegmentMesh matches the parts (TestSegmentation: DumbbellMatchesParts).
-// Re-enable when the seed selection finds the right ball.
-TEST(Pipeline, DISABLED_DumbbellMatchesParts)
+// The mesher leaves vertices 1e-9 apart at the tips of the balls, with
+// exactly equal A: read strictly, eq. (2) gave no candidate there and no seed
+// on the balls (one segment). Plateaus of equal A count as one maximum
+// (FeaturePoints.h), and both tips become candidates.
+TEST(Pipeline, DumbbellMatchesParts)
 {
   const Shape s = Dumbbell();
   const PipelineResult r = RunPipeline(s.M.V, s.M.F);
   ExpectContiguous(r, static_cast<Index>(s.M.V.rows()), static_cast<Index>(s.M.F.rows()));
+  for (double tip : { -2.3, 2.3 })
+  {
+    bool found = false;
+    for (Index v = 0; v < s.M.V.rows(); ++v)
+    {
+      found = found || (r.FeaturePoints.FeaturePoint[v] && std::abs(s.M.V(v, 0) - tip) < 0.05);
+    }
+    EXPECT_TRUE(found) << "no candidate at the tip x = " << tip;
+  }
+  EXPECT_EQ(r.Segmentation.NumberOfSegments, 3);
   EXPECT_LT(RandError(s.M, r.Segmentation.FaceLabels, s.Truth), 0.05)
     << r.Segmentation.NumberOfSegments << " segments";
 }
@@ -191,6 +198,24 @@ TEST(Pipeline, Deterministic)
   EXPECT_EQ(a.Seeds.Seeds, b.Seeds.Seeds);
   EXPECT_EQ(a.Segmentation.FaceLabels, b.Segmentation.FaceLabels);
   EXPECT_EQ(a.Segmentation.Cost, b.Segmentation.Cost);
+}
+
+// Threads (concurrent factorisations, blocks of heat solves) change nothing.
+TEST(Pipeline, SameForAnyThreadCount)
+{
+  const Shape s = Dumbbell(0.1);
+  PipelineOptions one;
+  one.FeaturePoints.NumberOfThreads = 1;
+  PipelineOptions three;
+  three.FeaturePoints.NumberOfThreads = 3;
+  const PipelineResult a = RunPipeline(s.M.V, s.M.F, one);
+  const PipelineResult b = RunPipeline(s.M.V, s.M.F, three);
+  const PipelineResult c = RunPipeline(s.M.V, s.M.F); // automatic
+  EXPECT_EQ(a.FeaturePoints.AverageGeodesicDistance, b.FeaturePoints.AverageGeodesicDistance);
+  EXPECT_EQ(a.FeaturePoints.AverageGeodesicDistance, c.FeaturePoints.AverageGeodesicDistance);
+  EXPECT_EQ(a.Seeds.Seeds, b.Seeds.Seeds);
+  EXPECT_EQ(a.Segmentation.FaceLabels, b.Segmentation.FaceLabels);
+  EXPECT_EQ(a.Segmentation.FaceLabels, c.Segmentation.FaceLabels);
 }
 
 TEST(Pipeline, SeveralComponents)
