@@ -143,6 +143,13 @@ inline bool ParseIdList(const std::string& text, std::vector<long long>& ids)
   return !ids.empty();
 }
 
+/// `a` followed by `b` (to build option lists from shared ones).
+inline std::vector<std::string> JoinLists(std::vector<std::string> a, const std::vector<std::string>& b)
+{
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
 /// Parses a finite number; false on anything else.
 inline bool ParseNumber(const std::string& text, double& value)
 {

@@ -9,9 +9,15 @@
 
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
+class vtkDataArray;
 class vtkIntArray;
+class vtkMeshSegPointGuidedSegmentation;
+class vtkMeshSegSegmentationMetrics;
 class vtkObject;
+class vtkPolyData;
 
 namespace meshsegapp
 {
@@ -24,8 +30,50 @@ int CmdSeeds(const Args& args);
 /// meshseg segment INPUT [-o OUT.vtp] [--labels OUT.seg] [...] [--stats]
 int CmdSegment(const Args& args);
 
+/// The options of seeds and segment that set up the filter (--max-seeds,
+/// --radius-factor, --paper, ...): those taking a value, and the flags.
+const std::vector<std::string>& SegmentationValuedOptions();
+const std::vector<std::string>& SegmentationFlagOptions();
+
+/// Applies those options to `filter`; false with a message.
+bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation* filter, std::string& error);
+
+/// Counts in a vtkMeshSegPointGuidedSegmentation output.
+struct SegmentationCounts
+{
+  long long Candidates = 0; ///< feature points
+  long long Seeds = 0;
+  long long Segments = 0;
+};
+SegmentationCounts CountSegmentation(vtkPolyData* result);
+
+/// The output's stage names (spaces as '_') and seconds, without the total.
+std::vector<std::pair<std::string, double>> StageSeconds(vtkPolyData* result);
+
+/// The cell `SegmentId` of `result`, one label per face of `input` in its
+/// order (polygon and strip cells; vertex and line cells are not faces).
+bool FaceLabels(vtkPolyData* input, vtkPolyData* result, vtkIntArray* labels);
+
 /// Reads a `.seg` file (one integer per line) that must hold `faces` labels.
 bool ReadSegFile(const std::string& path, vtkIdType faces, vtkIntArray* labels, std::string& error);
+
+/// Writes `labels` as a `.seg` file (one integer per line).
+bool WriteSegFile(const std::string& path, vtkIntArray* labels, std::string& error);
+
+/// The benchmark metrics of one comparison, as meshseg evaluate reports them.
+struct MetricValues
+{
+  double CD = 0; ///< cut discrepancy, when CDDefined
+  bool CDDefined = false;
+  double HD = 0, Rm = 0, Rf = 0, RI = 0, GCE = 0, LCE = 0;
+};
+
+/// Compares `predicted` with `truth` on the mesh set in `metrics`.
+bool CompareLabels(vtkMeshSegSegmentationMetrics* metrics, vtkDataArray* predicted, vtkDataArray* truth,
+  MetricValues& values, std::string& error);
+
+/// The mean of `rows` (CD over those where it is defined; undefined if none).
+MetricValues MeanMetrics(const std::vector<MetricValues>& rows);
 
 /// Runs `call` with `object`'s error events captured: on failure, returns
 /// false with `error` set to the first message.

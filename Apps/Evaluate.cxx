@@ -61,16 +61,65 @@ bool ReadSegFile(const std::string& path, vtkIdType faces, vtkIntArray* labels, 
   return true;
 }
 
+bool WriteSegFile(const std::string& path, vtkIntArray* labels, std::string& error)
+{
+  std::ofstream out(path);
+  for (vtkIdType i = 0; out && i < labels->GetNumberOfValues(); ++i)
+  {
+    out << labels->GetValue(i) << "\n";
+  }
+  if (!out)
+  {
+    error = "cannot write '" + path + "'";
+    return false;
+  }
+  return true;
+}
+
+bool CompareLabels(vtkMeshSegSegmentationMetrics* metrics, vtkDataArray* predicted, vtkDataArray* truth,
+  MetricValues& values, std::string& error)
+{
+  if (!RunQuietly([&]() { return metrics->Compare(predicted, truth); }, metrics, error))
+  {
+    return false;
+  }
+  values.CDDefined = metrics->GetCutDiscrepancyDefined();
+  values.CD = metrics->GetCutDiscrepancy();
+  values.HD = metrics->GetHammingDistance();
+  values.Rm = metrics->GetHammingMissingRate();
+  values.Rf = metrics->GetHammingFalseAlarmRate();
+  values.RI = metrics->GetRandIndexComplement();
+  values.GCE = metrics->GetGlobalConsistencyError();
+  values.LCE = metrics->GetLocalConsistencyError();
+  return true;
+}
+
+MetricValues MeanMetrics(const std::vector<MetricValues>& rows)
+{
+  MetricValues mean;
+  int cdCount = 0;
+  const double n = static_cast<double>(rows.size());
+  for (const MetricValues& r : rows)
+  {
+    if (r.CDDefined)
+    {
+      mean.CD += r.CD;
+      ++cdCount;
+    }
+    mean.HD += r.HD / n;
+    mean.Rm += r.Rm / n;
+    mean.Rf += r.Rf / n;
+    mean.RI += r.RI / n;
+    mean.GCE += r.GCE / n;
+    mean.LCE += r.LCE / n;
+  }
+  mean.CDDefined = cdCount > 0;
+  mean.CD = cdCount > 0 ? mean.CD / cdCount : 0.0;
+  return mean;
+}
+
 namespace
 {
-struct Row
-{
-  std::string Name;
-  double CD = 0;
-  bool CDDefined = false;
-  double HD = 0, Rm = 0, Rf = 0, RI = 0, GCE = 0, LCE = 0;
-};
-
 std::string Number(double v)
 {
   char buf[32];
@@ -78,13 +127,13 @@ std::string Number(double v)
   return buf;
 }
 
-std::string Json(const Row& r, bool withName)
+std::string Json(const std::string& name, const MetricValues& r)
 {
   std::ostringstream os;
   os << "{";
-  if (withName)
+  if (!name.empty())
   {
-    os << "\"truth\": \"" << JsonEscape(r.Name) << "\", ";
+    os << "\"truth\": \"" << JsonEscape(name) << "\", ";
   }
   os << "\"CD\": " << (r.CDDefined ? Number(r.CD) : std::string("null")) << ", \"HD\": " << Number(r.HD)
      << ", \"Rm\": " << Number(r.Rm) << ", \"Rf\": " << Number(r.Rf) << ", \"RI\": " << Number(r.RI)
@@ -123,69 +172,40 @@ int CmdEvaluate(const Args& args)
   {
     return Fail(error);
   }
-  std::vector<Row> rows;
+  std::vector<MetricValues> rows;
   for (std::size_t t = 2; t < opt.Positional.size(); ++t)
   {
     vtkNew<vtkIntArray> truth;
-    if (!ReadSegFile(opt.Positional[t], faces, truth, error))
+    MetricValues r;
+    if (!ReadSegFile(opt.Positional[t], faces, truth, error) || !CompareLabels(metrics, predicted, truth, r, error))
     {
       return Fail(error);
     }
-    if (!RunQuietly([&]() { return metrics->Compare(predicted, truth); }, metrics, error))
-    {
-      return Fail(error);
-    }
-    Row r;
-    r.Name = opt.Positional[t];
-    r.CDDefined = metrics->GetCutDiscrepancyDefined();
-    r.CD = metrics->GetCutDiscrepancy();
-    r.HD = metrics->GetHammingDistance();
-    r.Rm = metrics->GetHammingMissingRate();
-    r.Rf = metrics->GetHammingFalseAlarmRate();
-    r.RI = metrics->GetRandIndexComplement();
-    r.GCE = metrics->GetGlobalConsistencyError();
-    r.LCE = metrics->GetLocalConsistencyError();
     rows.push_back(r);
   }
-  Row mean;
-  int cdCount = 0;
-  for (const Row& r : rows)
-  {
-    if (r.CDDefined)
-    {
-      mean.CD += r.CD;
-      ++cdCount;
-    }
-    mean.HD += r.HD / rows.size();
-    mean.Rm += r.Rm / rows.size();
-    mean.Rf += r.Rf / rows.size();
-    mean.RI += r.RI / rows.size();
-    mean.GCE += r.GCE / rows.size();
-    mean.LCE += r.LCE / rows.size();
-  }
-  mean.CDDefined = cdCount > 0;
-  mean.CD = cdCount > 0 ? mean.CD / cdCount : 0.0;
+  const MetricValues mean = MeanMetrics(rows);
 
   if (opt.Has("--json"))
   {
-    std::cout << Json(mean, false) << ", \"truths\": [";
+    std::cout << Json(std::string(), mean) << ", \"truths\": [";
     for (std::size_t i = 0; i < rows.size(); ++i)
     {
-      std::cout << (i ? ", " : "") << Json(rows[i], true) << "}";
+      std::cout << (i ? ", " : "") << Json(opt.Positional[i + 2], rows[i]) << "}";
     }
     std::cout << "], \"faces\": " << faces << ", \"segeval_quirks\": "
               << (opt.Has("--match-segeval") ? "true" : "false") << "}\n";
     return 0;
   }
   std::printf("%-40s %9s %9s %9s %9s %9s %9s %9s\n", "truth", "CD", "HD", "Rm", "Rf", "RI", "GCE", "LCE");
-  auto print = [](const std::string& name, const Row& r) {
+  auto print = [](const std::string& name, const MetricValues& r) {
     std::printf("%-40s %9s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f\n", name.c_str(),
       r.CDDefined ? Number(r.CD).c_str() : "-", r.HD, r.Rm, r.Rf, r.RI, r.GCE, r.LCE);
   };
-  for (const Row& r : rows)
+  for (std::size_t i = 0; i < rows.size(); ++i)
   {
-    const auto slash = r.Name.find_last_of('/');
-    print(slash == std::string::npos ? r.Name : r.Name.substr(slash + 1), r);
+    const std::string& name = opt.Positional[i + 2];
+    const auto slash = name.find_last_of('/');
+    print(slash == std::string::npos ? name : name.substr(slash + 1), rows[i]);
   }
   print("mean", mean);
   return 0;

@@ -5,6 +5,7 @@
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkImageData.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -14,9 +15,12 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
 #include "vtkVariant.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -33,8 +37,7 @@ const double Palette[][3] = { { 0.894, 0.102, 0.110 }, { 0.216, 0.494, 0.722 },
 constexpr int PaletteSize = sizeof(Palette) / sizeof(Palette[0]);
 }
 
-bool RenderToPNG(
-  vtkPolyData* mesh, const std::string& path, const RenderOptions& options, std::string& error)
+vtkSmartPointer<vtkImageData> RenderToImage(vtkPolyData* mesh, const RenderOptions& options, std::string& error)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(mesh);
@@ -51,7 +54,7 @@ bool RenderToPNG(
     if (!array)
     {
       error = "no point or cell array named '" + options.ArrayName + "' to colour by";
-      return false;
+      return nullptr;
     }
     mapper->ScalarVisibilityOn();
     mapper->SetScalarModeToUseCellFieldData();
@@ -114,6 +117,16 @@ bool RenderToPNG(
   camera->Elevation(options.Elevation);
   camera->OrthogonalizeViewUp();
   renderer->ResetCamera();
+  if (!options.Caption.empty())
+  {
+    vtkNew<vtkTextActor> caption;
+    caption->SetInput(options.Caption.c_str());
+    caption->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+    caption->GetTextProperty()->SetFontSize(std::max(10, options.Height / 12));
+    caption->GetTextProperty()->SetVerticalJustificationToTop();
+    caption->SetPosition(4.0, options.Height - 4.0);
+    renderer->AddActor2D(caption);
+  }
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
@@ -126,8 +139,15 @@ bool RenderToPNG(
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
   grab->Update();
+  vtkSmartPointer<vtkImageData> image = grab->GetOutput();
+  return image;
+}
+
+bool WritePNG(vtkImageData* image, const std::string& path, std::string& error)
+{
   vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetInputData(image);
+  writer->SetCompressionLevel(9);
   writer->SetFileName(path.c_str());
   writer->Write();
   if (writer->GetErrorCode() != 0)
@@ -136,5 +156,12 @@ bool RenderToPNG(
     return false;
   }
   return true;
+}
+
+bool RenderToPNG(
+  vtkPolyData* mesh, const std::string& path, const RenderOptions& options, std::string& error)
+{
+  vtkSmartPointer<vtkImageData> image = RenderToImage(mesh, options, error);
+  return image && WritePNG(image, path, error);
 }
 }

@@ -3,8 +3,11 @@
 #ifndef meshseg_apps_Render_h
 #define meshseg_apps_Render_h
 
+#include "vtkSmartPointer.h"
+
 #include <string>
 
+class vtkImageData;
 class vtkPolyData;
 
 namespace meshsegapp
@@ -22,7 +25,15 @@ struct RenderOptions
   double Elevation = 20.0;
   /// Draw the mesh edges.
   bool Edges = false;
+  /// Text drawn in the top left corner ("" = none).
+  std::string Caption;
 };
+
+/// Renders `mesh` off screen into an RGB image. Needs an X display (Xvfb).
+vtkSmartPointer<vtkImageData> RenderToImage(vtkPolyData* mesh, const RenderOptions& options, std::string& error);
+
+/// Writes an image as a PNG; false and `error` on failure.
+bool WritePNG(vtkImageData* image, const std::string& path, std::string& error);
 
 /// Renders `mesh` off screen and writes a PNG. Needs an X display (Xvfb).
 bool RenderToPNG(vtkPolyData* mesh, const std::string& path, const RenderOptions& options,

@@ -38,12 +38,25 @@ double Since(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-const std::vector<std::string> ValuedOptions = { "-o", "--output", "--labels", "--max-seeds",
-  "--radius-factor", "--radius", "--agd-sources", "--geodesic", "--seeds" };
-const std::vector<std::string> FlagOptions = { "--stats", "--paper", "--agd-all", "--no-centre-rule" };
+const std::vector<std::string> ValuedOptions =
+  JoinLists({ "-o", "--output", "--labels" }, SegmentationValuedOptions());
+const std::vector<std::string> FlagOptions = JoinLists({ "--stats" }, SegmentationFlagOptions());
+}
 
-/// Applies the options shared by seeds and segment; false with a message.
-bool Configure(const Options& opt, vtkMeshSegPointGuidedSegmentation* filter, std::string& error)
+const std::vector<std::string>& SegmentationValuedOptions()
+{
+  static const std::vector<std::string> names = { "--max-seeds", "--radius-factor", "--radius",
+    "--agd-sources", "--geodesic", "--seeds" };
+  return names;
+}
+
+const std::vector<std::string>& SegmentationFlagOptions()
+{
+  static const std::vector<std::string> names = { "--paper", "--agd-all", "--no-centre-rule" };
+  return names;
+}
+
+bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation* filter, std::string& error)
 {
   std::vector<long long> ints;
   double value = 0.0;
@@ -136,39 +149,28 @@ bool Configure(const Options& opt, vtkMeshSegPointGuidedSegmentation* filter, st
   return true;
 }
 
-long long CountFeaturePoints(vtkPolyData* mesh)
+SegmentationCounts CountSegmentation(vtkPolyData* result)
 {
-  vtkDataArray* a = mesh->GetPointData()->GetArray("FeaturePoint");
-  long long n = 0;
-  for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
+  SegmentationCounts counts;
+  vtkDataArray* feature = result->GetPointData()->GetArray("FeaturePoint");
+  for (vtkIdType i = 0; feature && i < feature->GetNumberOfTuples(); ++i)
   {
-    n += a->GetTuple1(i) != 0.0 ? 1 : 0;
+    counts.Candidates += feature->GetTuple1(i) != 0.0 ? 1 : 0;
   }
-  return n;
-}
-
-long long FieldInt(vtkPolyData* mesh, const char* name)
-{
-  vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
-  return a && a->GetNumberOfTuples() > 0 ? static_cast<long long>(a->GetTuple1(0)) : 0;
-}
-
-std::string StatsJson(vtkPolyData* input, vtkPolyData* result, bool segments, double readSeconds,
-  double writeSeconds, double totalSeconds)
-{
-  std::ostringstream os;
-  os.precision(6);
   vtkDataArray* seedIds = result->GetFieldData()->GetArray("SeedPointIds");
-  os << "{\"vertices\": " << input->GetNumberOfPoints() << ", \"faces\": " << input->GetNumberOfPolys()
-     << ", \"candidates\": " << CountFeaturePoints(result)
-     << ", \"seeds\": " << (seedIds ? seedIds->GetNumberOfTuples() : 0);
-  if (segments)
-  {
-    os << ", \"segments\": " << FieldInt(result, "NumberOfSegments");
-  }
-  os << ", \"seconds\": {\"read\": " << readSeconds;
+  counts.Seeds = seedIds ? seedIds->GetNumberOfTuples() : 0;
+  vtkDataArray* segments = result->GetFieldData()->GetArray("NumberOfSegments");
+  counts.Segments =
+    segments && segments->GetNumberOfTuples() > 0 ? static_cast<long long>(segments->GetTuple1(0)) : 0;
+  return counts;
+}
+
+std::vector<std::pair<std::string, double>> StageSeconds(vtkPolyData* result)
+{
+  std::vector<std::pair<std::string, double>> stages;
   auto* seconds = vtkDoubleArray::SafeDownCast(result->GetFieldData()->GetArray("StageSeconds"));
   auto* names = vtkStringArray::SafeDownCast(result->GetFieldData()->GetAbstractArray("StageNames"));
+  // The last stage is the total.
   for (vtkIdType i = 0; seconds && names && i + 1 < seconds->GetNumberOfTuples(); ++i)
   {
     std::string name = names->GetValue(i);
@@ -176,11 +178,49 @@ std::string StatsJson(vtkPolyData* input, vtkPolyData* result, bool segments, do
     {
       c = c == ' ' ? '_' : c;
     }
-    if (!segments && name == "segmentation")
+    stages.emplace_back(name, seconds->GetValue(i));
+  }
+  return stages;
+}
+
+bool FaceLabels(vtkPolyData* input, vtkPolyData* result, vtkIntArray* labels)
+{
+  vtkDataArray* cellLabels = result->GetCellData()->GetArray("SegmentId");
+  const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  if (!cellLabels || cellLabels->GetNumberOfTuples() != input->GetNumberOfCells())
+  {
+    return false;
+  }
+  labels->SetNumberOfValues(input->GetNumberOfCells() - first);
+  for (vtkIdType c = first; c < input->GetNumberOfCells(); ++c)
+  {
+    labels->SetValue(c - first, static_cast<int>(cellLabels->GetTuple1(c)));
+  }
+  return true;
+}
+
+namespace
+{
+std::string StatsJson(vtkPolyData* input, vtkPolyData* result, bool segments, double readSeconds,
+  double writeSeconds, double totalSeconds)
+{
+  std::ostringstream os;
+  os.precision(6);
+  const SegmentationCounts counts = CountSegmentation(result);
+  os << "{\"vertices\": " << input->GetNumberOfPoints() << ", \"faces\": " << input->GetNumberOfPolys()
+     << ", \"candidates\": " << counts.Candidates << ", \"seeds\": " << counts.Seeds;
+  if (segments)
+  {
+    os << ", \"segments\": " << counts.Segments;
+  }
+  os << ", \"seconds\": {\"read\": " << readSeconds;
+  for (const auto& stage : StageSeconds(result))
+  {
+    if (!segments && stage.first == "segmentation")
     {
       continue;
     }
-    os << ", \"" << name << "\": " << seconds->GetValue(i);
+    os << ", \"" << stage.first << "\": " << stage.second;
   }
   os << ", \"write\": " << writeSeconds << ", \"total\": " << totalSeconds << "}}";
   return os.str();
@@ -206,7 +246,7 @@ int Run(const Args& args, bool segment)
   }
   vtkNew<vtkMeshSegPointGuidedSegmentation> filter;
   std::string error;
-  if (!Configure(opt, filter, error))
+  if (!ConfigureSegmentation(opt, filter, error))
   {
     return Fail(error);
   }
@@ -244,22 +284,10 @@ int Run(const Args& args, bool segment)
   }
   if (segment && !labels.empty())
   {
-    // One label per face of the input, in the input's face order (polygon
-    // and strip cells; vertex and line cells are not faces).
-    vtkDataArray* cellLabels = result->GetCellData()->GetArray("SegmentId");
-    std::ofstream seg(labels);
-    if (!seg || !cellLabels)
+    vtkNew<vtkIntArray> faceLabels;
+    if (!FaceLabels(mesh, result, faceLabels) || !WriteSegFile(labels, faceLabels, error))
     {
-      return Fail("cannot write '" + labels + "'");
-    }
-    const vtkIdType first = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
-    for (vtkIdType c = first; c < mesh->GetNumberOfCells(); ++c)
-    {
-      seg << static_cast<long long>(cellLabels->GetTuple1(c)) << "\n";
-    }
-    if (!seg)
-    {
-      return Fail("cannot write '" + labels + "'");
+      return Fail(error.empty() ? "cannot write '" + labels + "'" : error);
     }
   }
   const double writeSeconds = Since(writeStart);
