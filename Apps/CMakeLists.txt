@@ -2,6 +2,7 @@
 # The meshseg command-line tool, built to <build>/bin/meshseg.
 add_executable(meshseg
   meshseg.cxx
+  Benchmark.cxx
   Evaluate.cxx
   MeshIO.cxx
   Render.cxx
@@ -10,7 +11,10 @@ target_link_libraries(meshseg PRIVATE
   MeshSeg::Filters
   MeshSegCore
   VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML
-  VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::RenderingFreeType VTK::ChartsCore VTK::CommonColor VTK::ViewsContext2D VTK::RenderingContext2D
+  VTK::RenderingContextOpenGL2)
 target_compile_definitions(meshseg PRIVATE "MESHSEG_VERSION=\"${MeshSeg_VERSION}\"")
-vtk_module_autoinit(TARGETS meshseg MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS meshseg MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::RenderingFreeType VTK::RenderingContextOpenGL2)
 install(TARGETS meshseg RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

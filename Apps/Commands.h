@@ -30,6 +30,9 @@ int CmdSeeds(const Args& args);
 /// meshseg segment INPUT [-o OUT.vtp] [--labels OUT.seg] [...] [--stats]
 int CmdSegment(const Args& args);
 
+/// meshseg benchmark DATADIR [--out DIR] [--seed-limit auto|by-model|by-category] [...]
+int CmdBenchmark(const Args& args);
+
 /// The options of seeds and segment that set up the filter (--max-seeds,
 /// --radius-factor, --paper, ...): those taking a value, and the flags.
 const std::vector<std::string>& SegmentationValuedOptions();

@@ -8,6 +8,7 @@
 //   meshseg geodesic INPUT --source ID[,ID...] [--method exact|heat|dijkstra] -o OUT.vtp
 //   meshseg curvature INPUT [--rings N] [--directions] -o OUT.vtp
 //   meshseg evaluate MESH PRED.seg TRUTH.seg [TRUTH.seg ...] [--json] [--match-segeval]
+//   meshseg benchmark DATADIR [--out DIR] [--seed-limit auto|by-model|by-category] [segment options]
 //
 // Errors go to standard error with a non-zero exit status.
 #include "CommandLine.h"
@@ -290,6 +291,8 @@ const std::vector<Command>& Commands()
     { "seeds", "feature points and seeds of the point-guided method (-o OUT.vtp, --stats)", meshsegapp::CmdSeeds },
     { "segment", "segment a mesh into parts (-o OUT.vtp, --labels OUT.seg, --stats)", meshsegapp::CmdSegment },
     { "evaluate", "benchmark metrics of a .seg labelling against human ones (--json)", meshsegapp::CmdEvaluate },
+    { "benchmark", "segment and score every model of a benchmark folder (--out DIR: CSV, summary, PNGs)",
+      meshsegapp::CmdBenchmark },
   };
   return commands;
 }

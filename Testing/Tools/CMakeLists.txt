@@ -7,3 +7,13 @@ add_test(NAME MeshSegTool-cli
           "${CMAKE_BINARY_DIR}/Testing/Temporary/cli")
 set_tests_properties(MeshSegTool-cli PROPERTIES LABELS "tool"
   ENVIRONMENT "MESHSEG_SHARED_DIR=${MESHSEG_SHARED_DIR};${MESHSEG_RENDER_ENV}")
+
+# meshseg benchmark on a benchmark folder of three synthetic meshes made by the
+# test (renders the charts and the contact sheet: runs under Xvfb).
+add_test(NAME MeshSegTool-benchmark
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_benchmark.py"
+          "$<TARGET_FILE:meshseg>" "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark")
+set_tests_properties(MeshSegTool-benchmark PROPERTIES LABELS "tool")
+if (MESHSEG_RENDER_ENV)
+  set_property(TEST MeshSegTool-benchmark APPEND PROPERTY ENVIRONMENT "${MESHSEG_RENDER_ENV}")
+endif ()

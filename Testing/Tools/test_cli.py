@@ -4,23 +4,13 @@ usage: test_cli.py MESHSEG DATA_DIR TEMP_DIR
 """
 import json
 import os
-import subprocess
 import sys
+
+from tooltest import check, finish, runner
 
 exe, data, tmp = sys.argv[1:4]
 os.makedirs(tmp, exist_ok=True)
-failures = []
-
-
-def run(*args):
-    p = subprocess.run([exe, *args], capture_output=True, text=True, timeout=300)
-    return p.returncode, p.stdout, p.stderr
-
-
-def check(cond, what):
-    print(("ok: " if cond else "FAILED: ") + what)
-    if not cond:
-        failures.append(what)
+run = runner(exe)
 
 
 rc, out, err = run("--help")
@@ -195,6 +185,4 @@ if rc == 0:
 rc, out, err = run("render", os.path.join(data, "animal.off"), "-o", png, "--array", "Nope")
 check(rc != 0 and "Nope" in err, "render with a missing array is refused")
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
+finish()
