@@ -581,9 +581,11 @@ bool WriteSummary(const std::string& path, const std::vector<Result>& results,
 }
 
 /// A bar chart: one bar plot per series (side by side) or one stacked plot.
+/// The y axis runs from 0 to `yMax`, or with room for the legend if 0.
 bool WriteBarChart(const std::string& path, const std::string& title, const std::string& xTitle,
   const std::string& yTitle, const std::vector<std::string>& ticks,
-  const std::vector<std::pair<std::string, std::vector<double>>>& series, bool stacked, std::string& error)
+  const std::vector<std::pair<std::string, std::vector<double>>>& series, bool stacked, double yMax,
+  std::string& error)
 {
   vtkNew<vtkTable> table;
   vtkNew<vtkDoubleArray> x;
@@ -665,7 +667,7 @@ bool WriteBarChart(const std::string& path, const std::string& title, const std:
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   left->SetTitle(yTitle);
   left->SetBehavior(vtkAxis::FIXED);
-  left->SetRange(0.0, top > 0.0 ? 1.3 * top : 1.0); // room for the legend
+  left->SetRange(0.0, yMax > 0.0 ? yMax : top > 0.0 ? 1.3 * top : 1.0);
 
   view->GetRenderWindow()->Render();
   vtkNew<vtkWindowToImageFilter> grab;
@@ -737,7 +739,7 @@ bool WriteCharts(const std::string& outDir, const std::vector<Result>& results,
     return true;
   }
   if (!WriteBarChart(outDir + "/ri_by_category.png", "1 - Rand index per category (lower is better)", "",
-        "1 - Rand index", ticks, ri, false, error))
+        "1 - Rand index", ticks, ri, false, 1.0, error))
   {
     return false;
   }
@@ -775,7 +777,7 @@ bool WriteCharts(const std::string& outDir, const std::vector<Result>& results,
     }
   }
   return WriteBarChart(outDir + "/seconds_by_faces.png", "Seconds of meshseg segment per model, by stage",
-    "faces of the model", "seconds", ticks, stages, true, error);
+    "faces of the model", "seconds", ticks, stages, true, 0.0, error);
 }
 
 const char* Usage = "usage: meshseg benchmark DATADIR [--out DIR (default: benchmark)] [--seed-limit auto|by-model|by-category] "
