@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Regenerates Benchmarks/results/, the table and pictures of the README's
+# section on the Princeton Segmentation Benchmark subset:
+#   auto/      meshseg benchmark with its defaults (summary.md, models.csv,
+#              ri_by_category.png, seconds_by_faces.png, segmentations.png)
+#   by-model/  the same with --seed-limit by-model (summary.md, models.csv,
+#              ri_by_category.png)
+#   paper/     the paper's literal method, --paper (summary.md, models.csv)
+# usage (from anywhere): bash Benchmarks/update-results.sh [BUILD_DIR [DATADIR]]
+# BUILD_DIR defaults to build/, DATADIR to ../shared/data/psb (both relative to
+# the repository root). Renders off screen: runs under xvfb-run when there is
+# no display.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+data=${2:-../shared/data/psb}
+meshseg="$build/bin/meshseg"
+[ -x "$meshseg" ] || { echo "update-results.sh: no $meshseg (build first)" >&2; exit 1; }
+[ -f "$data/manifest.tsv" ] || { echo "update-results.sh: no $data/manifest.tsv" >&2; exit 1; }
+run() {
+  if [ -n "${DISPLAY:-}" ]; then "$@"; else xvfb-run -a -s '-screen 0 1024x768x24 -noreset' "$@"; fi
+}
+out=Benchmarks/results
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+run "$meshseg" benchmark "$data" --out "$scratch/auto"
+run "$meshseg" benchmark "$data" --out "$scratch/by-model" --seed-limit by-model
+run "$meshseg" benchmark "$data" --out "$scratch/paper" --paper
+rm -rf "$out"
+mkdir -p "$out/auto" "$out/by-model" "$out/paper"
+cp "$scratch"/auto/{summary.md,models.csv,ri_by_category.png,seconds_by_faces.png,segmentations.png} "$out/auto/"
+cp "$scratch"/by-model/{summary.md,models.csv,ri_by_category.png} "$out/by-model/"
+cp "$scratch"/paper/{summary.md,models.csv} "$out/paper/"
+echo "update-results.sh: wrote $out" >&2
