@@ -232,17 +232,6 @@ bool RunModel(const std::string& dataDir, const Options& opt, const std::string&
   }
   r.Faces = mesh->GetNumberOfCells();
   r.Vertices = mesh->GetNumberOfPoints();
-  std::vector<vtkSmartPointer<vtkIntArray>> truths;
-  for (int k = 0; k < m.Humans; ++k)
-  {
-    auto truth = vtkSmartPointer<vtkIntArray>::New();
-    if (!ReadSegFile(dataDir + "/seg/Benchmark/" + m.Id + "/" + m.Id + "_" + std::to_string(k) + ".seg", r.Faces,
-          truth, error))
-    {
-      return false;
-    }
-    truths.push_back(truth);
-  }
   r.Stages.emplace_back("read", Since(start));
 
   vtkNew<vtkMeshSegPointGuidedSegmentation> filter;
@@ -277,7 +266,19 @@ bool RunModel(const std::string& dataDir, const Options& opt, const std::string&
     return false;
   }
 
+  // Metrics, with the reading of the human segmentations.
   const auto metricsStart = Clock::now();
+  std::vector<vtkSmartPointer<vtkIntArray>> truths;
+  for (int k = 0; k < m.Humans; ++k)
+  {
+    auto truth = vtkSmartPointer<vtkIntArray>::New();
+    if (!ReadSegFile(dataDir + "/seg/Benchmark/" + m.Id + "/" + m.Id + "_" + std::to_string(k) + ".seg", r.Faces,
+          truth, error))
+    {
+      return false;
+    }
+    truths.push_back(truth);
+  }
   vtkNew<vtkMeshSegSegmentationMetrics> metrics;
   metrics->SetMatchReferenceQuirks(quirks);
   if (!RunQuietly([&]() { return metrics->SetMesh(mesh); }, metrics, error))
@@ -565,13 +566,14 @@ bool WriteSummary(const std::string& path, const std::vector<Result>& results,
   const std::size_t n = sorted.size();
   const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
   out << "\n## Time\n\n"
-      << "Seconds per model, reading and segmenting: median " << Fixed(median, 2) << ", at most "
+      << "Seconds per model, reading the mesh and segmenting: median " << Fixed(median, 2) << ", at most "
       << Fixed(slowest, 2) << " (" << slowestFaces << " faces). Totals over the models, seconds:";
   for (const std::string& name : stageOrder)
   {
     out << " " << name << " " << Fixed(stageTotals[name], 1) << ",";
   }
-  out << " the whole run " << Fixed(s.WallSeconds, 1) << " s (" << MachineDescription() << ").\n";
+  out << " the whole run " << Fixed(s.WallSeconds, 1) << " s (" << MachineDescription()
+      << "). The metrics include reading the human segmentations.\n";
   if (!out)
   {
     error = "cannot write '" + path + "'";

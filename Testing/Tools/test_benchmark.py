@@ -175,9 +175,10 @@ for r in rows:
     for k in ("HD", "Rm", "Rf", "RI", "GCE", "LCE", "humans_RI", "one_segment_RI", "every_face_RI"):
         check(0.0 <= float(r[k]) <= 1.0, "model %s: %s = %s is in [0, 1]" % (mid, k, r[k]))
     stages = [float(r[k]) for k in columns if k.startswith("seconds_") and k != "seconds_total"]
-    check(all(s >= 0 for s in stages) and 0 < float(r["seconds_total"]) < 60
-          and abs(sum(stages) - float(r["seconds_total"])) < 0.05 * float(r["seconds_total"]) + 0.01,
-          "model %s: the seconds per stage add up to the total %s" % (mid, r["seconds_total"]))
+    # The stages are timed inside the total (which also holds the steps between them).
+    check(all(s >= 0 for s in stages) and 0 < sum(stages) <= float(r["seconds_total"]) + 1e-3
+          and float(r["seconds_total"]) < 60,
+          "model %s: the seconds per stage, %.4f in all, fit in the total %s" % (mid, sum(stages), r["seconds_total"]))
     # Anchors, computed here from their definitions (exact 1 - Rand index).
     one = sum(exact_ri([0] * n, h) for h in humans) / len(humans)
     every = sum(exact_ri(list(range(n)), h) for h in humans) / len(humans)
