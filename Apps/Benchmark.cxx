@@ -755,7 +755,8 @@ bool WriteCharts(const std::string& outDir, const std::vector<Result>& results,
       byFaces.push_back(&r);
     }
   }
-  std::stable_sort(byFaces.begin(), byFaces.end(), [](const Result* a, const Result* b) { return a->Faces < b->Faces; });
+  std::stable_sort(
+    byFaces.begin(), byFaces.end(), [](const Result* a, const Result* b) { return a->Faces < b->Faces; });
   std::vector<std::pair<std::string, std::vector<double>>> stages;
   for (const auto& stage : byFaces.front()->Stages)
   {
@@ -782,7 +783,8 @@ bool WriteCharts(const std::string& outDir, const std::vector<Result>& results,
     "faces of the model", "seconds", ticks, stages, true, 0.0, error);
 }
 
-const char* Usage = "usage: meshseg benchmark DATADIR [--out DIR (default: benchmark)] [--seed-limit auto|by-model|by-category] "
+const char* Usage = "usage: meshseg benchmark DATADIR [--out DIR (default: benchmark)] "
+                    "[--seed-limit auto|by-model|by-category] "
                     "[--match-segeval] [--labels] [--max-seeds N] [--radius-factor F | --radius R] "
                     "[--agd-sources M] [--agd-all] [--geodesic exact|heat|dijkstra] [--no-centre-rule] [--paper]";
 }
