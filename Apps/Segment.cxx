@@ -46,7 +46,7 @@ const std::vector<std::string> FlagOptions = JoinLists({ "--stats" }, Segmentati
 const std::vector<std::string>& SegmentationValuedOptions()
 {
   static const std::vector<std::string> names = { "--max-seeds", "--radius-factor", "--radius",
-    "--agd-sources", "--geodesic", "--seeds" };
+    "--agd-sources", "--geodesic", "--seeds", "--threads" };
   return names;
 }
 
@@ -100,6 +100,15 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
       return false;
     }
     filter->SetNumberOfSamples(static_cast<int>(ints[0]));
+  }
+  if (opt.Has("--threads"))
+  {
+    if (!ParseIdList(opt.Get("--threads"), ints) || ints.size() != 1 || ints[0] < 0 || ints[0] > 64)
+    {
+      error = "--threads must be an integer from 0 (automatic) to 64, got '" + opt.Get("--threads") + "'";
+      return false;
+    }
+    filter->SetNumberOfThreads(static_cast<int>(ints[0]));
   }
   if (opt.Has("--agd-all"))
   {
@@ -239,7 +248,7 @@ int Run(const Args& args, bool segment)
   if (opt.Positional.size() != 1 || (!segment && out.empty()) || (segment && out.empty() && labels.empty() && !opt.Has("--stats")))
   {
     return Fail(segment ? "usage: meshseg segment INPUT [-o OUT.vtp] [--labels OUT.seg] [--max-seeds N] "
-                          "[--radius-factor F | --radius R] [--agd-sources M] [--geodesic exact|heat|dijkstra] "
+                          "[--radius-factor F | --radius R] [--agd-sources M] [--threads N] [--geodesic exact|heat|dijkstra] "
                           "[--seeds ID,...] [--paper] [--stats]"
                         : "usage: meshseg seeds INPUT [--max-seeds N] [--radius-factor F | --radius R] "
                           "[--agd-sources M] [--geodesic exact|heat|dijkstra] -o OUT.vtp [--stats]");

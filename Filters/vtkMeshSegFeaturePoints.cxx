@@ -53,6 +53,7 @@ vtkMeshSegFeaturePoints::vtkMeshSegFeaturePoints()
   const meshseg::FeaturePointOptions defaults;
   this->Mode = defaults.Mode == meshseg::AverageGeodesicMode::All ? ALL : SAMPLED;
   this->NumberOfSamples = defaults.NumberOfSamples;
+  this->NumberOfThreads = defaults.NumberOfThreads;
   this->GeodesicMethod = vtkMeshSegInternal::ToVTKMethod(defaults.Method);
 }
 
@@ -79,6 +80,7 @@ int vtkMeshSegFeaturePoints::RequestData(
   meshseg::FeaturePointOptions options;
   options.Mode = this->Mode == ALL ? meshseg::AverageGeodesicMode::All : meshseg::AverageGeodesicMode::Sampled;
   options.NumberOfSamples = this->NumberOfSamples;
+  options.NumberOfThreads = this->NumberOfThreads;
   options.Method = vtkMeshSegInternal::ToCoreMethod(this->GeodesicMethod);
   meshseg::FeaturePointResult result;
   try
@@ -106,6 +108,7 @@ void vtkMeshSegFeaturePoints::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Mode: " << (this->Mode == ALL ? "All" : "Sampled") << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   const char* methods[] = { "Exact", "Heat", "Dijkstra" };
   os << indent << "GeodesicMethod: " << methods[this->GeodesicMethod] << "\n";
 }

@@ -77,6 +77,17 @@ public:
   vtkGetMacro(GeodesicMethod, int);
   ///@}
 
+  ///@{
+  /**
+   * Threads of the geodesic solver, 0 to 64: 0 (default) automatic (two on a
+   * machine with two cores or more), 1 none. HEAT factorises its systems and
+   * solves blocks of sample fields concurrently. The result does not depend
+   * on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 64);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkMeshSegFeaturePoints();
   ~vtkMeshSegFeaturePoints() override = default;
@@ -86,6 +97,7 @@ protected:
   int Mode = SAMPLED;
   int NumberOfSamples;
   int GeodesicMethod;
+  int NumberOfThreads;
 
 private:
   vtkMeshSegFeaturePoints(const vtkMeshSegFeaturePoints&) = delete;

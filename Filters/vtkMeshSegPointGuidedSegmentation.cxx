@@ -107,6 +107,7 @@ vtkMeshSegPointGuidedSegmentation::vtkMeshSegPointGuidedSegmentation()
   vtkNew<vtkMeshSegFeaturePoints> features;
   this->FeaturePointMode = features->GetMode();
   this->NumberOfSamples = features->GetNumberOfSamples();
+  this->NumberOfThreads = features->GetNumberOfThreads();
   this->GeodesicMethod = features->GetGeodesicMethod();
   vtkNew<vtkMeshSegSeedSelection> seeds;
   this->MaximumNumberOfSeeds = seeds->GetMaximumNumberOfSeeds();
@@ -234,6 +235,7 @@ int vtkMeshSegPointGuidedSegmentation::RequestData(
   features->SetInputConnection(curvatures->GetOutputPort());
   features->SetMode(this->FeaturePointMode);
   features->SetNumberOfSamples(this->NumberOfSamples);
+  features->SetNumberOfThreads(this->NumberOfThreads);
   features->SetGeodesicMethod(this->GeodesicMethod);
   vtkNew<vtkMeshSegSeedSelection> seeds;
   seeds->SetMaximumNumberOfSeeds(this->MaximumNumberOfSeeds);
@@ -365,6 +367,7 @@ void vtkMeshSegPointGuidedSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FitLinearTerms: " << (this->FitLinearTerms ? "On" : "Off") << "\n";
   os << indent << "FeaturePointMode: " << this->FeaturePointMode << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
   os << indent << "MaximumNumberOfSeeds: " << this->MaximumNumberOfSeeds << "\n";
   os << indent << "Radius: " << this->Radius << "\n";

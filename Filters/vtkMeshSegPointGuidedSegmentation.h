@@ -58,6 +58,9 @@ public:
   vtkGetMacro(FeaturePointMode, int);
   vtkSetClampMacro(NumberOfSamples, int, 1, 100000);
   vtkGetMacro(NumberOfSamples, int);
+  /** Threads of the geodesic solver, 0 (automatic) to 64; no effect on the result. */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 64);
+  vtkGetMacro(NumberOfThreads, int);
   vtkSetClampMacro(GeodesicMethod, int, 0, 2);
   vtkGetMacro(GeodesicMethod, int);
   ///@}
@@ -124,6 +127,7 @@ protected:
   bool FitLinearTerms;
   int FeaturePointMode;
   int NumberOfSamples;
+  int NumberOfThreads;
   int GeodesicMethod;
   int MaximumNumberOfSeeds;
   double Radius;

@@ -110,11 +110,25 @@ if rc == 0 and os.path.exists(seg_labels):
     check(len(pairs) == len(set(forward)) == len(set(backward)), "reversed face order gives the same segments, reversed")
 else:
     check(False, "segment on the reversed mesh " + err.strip())
+# Determinism: the same labels twice, and with one thread or three.
+runs = []
+for threads in ("1", "3", "0"):
+    path = os.path.join(tmp, "animal-threads-%s.seg" % threads)
+    rc, out, err = run("segment", os.path.join(data, "animal.off"), "--labels", path, "--threads", threads)
+    check(rc == 0, "segment --threads " + threads + " " + err.strip())
+    if rc == 0:
+        with open(path) as f:
+            runs.append(f.read())
+check(len(runs) == 3 and runs[0] == runs[1] == runs[2], "the labels do not depend on the number of threads")
+if os.path.exists(seg_labels) and runs:
+    with open(seg_labels) as f:
+        check(f.read() == runs[0], "two runs give the same labels")
 rc, out, err = run("seeds", os.path.join(data, "animal.off"), "-o", os.path.join(tmp, "seeds.vtp"), "--stats", "--max-seeds", "3")
 check(rc == 0 and json.loads(out)["seeds"] <= 3, "seeds --max-seeds 3 gives at most 3 seeds")
 for bad_args, what in (((os.path.join(data, "animal.off"), "--labels", os.path.join(tmp, "x.seg"), "--max-seeds", "0"), "--max-seeds 0"),
                        ((os.path.join(data, "animal.off"), "--labels", os.path.join(tmp, "x.seg"), "--radius-factor", "nan"), "--radius-factor nan"),
                        ((os.path.join(data, "animal.off"), "--labels", os.path.join(tmp, "x.seg"), "--seeds", "99999999"), "a seed out of range"),
+                       ((os.path.join(data, "animal.off"), "--labels", os.path.join(tmp, "x.seg"), "--threads", "-1"), "--threads -1"),
                        ((os.path.join(tmp, "bad.off"), "--labels", os.path.join(tmp, "x.seg")), "a malformed file")):
     rc, out, err = run("segment", *bad_args)
     check(rc != 0 and "error" in err, "segment refuses " + what)
