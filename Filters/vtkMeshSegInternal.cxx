@@ -267,6 +267,7 @@ void AddSegmentArrays(vtkPolyData* output, const meshseg::Points& V, const meshs
   std::copy(cells.begin(), cells.end(), cellLabels->GetPointer(0));
   output->GetCellData()->AddArray(cellLabels);
   output->GetCellData()->SetActiveScalars("SegmentId");
+  output->GetPointData()->SetActiveScalars(nullptr); // colour by the cell labels
   vtkNew<vtkIntArray> count;
   count->SetName("NumberOfSegments");
   count->InsertNextValue(static_cast<int>(numberOfSegments));

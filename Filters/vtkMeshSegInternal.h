@@ -61,8 +61,10 @@ void CellLabels(vtkPolyData* input, const meshseg::Points& V, const meshseg::Tri
   std::vector<int>& cellLabels);
 
 /**
- * Adds the point and cell arrays `SegmentId` (cell array active; cells that
- * are not surface cells get -1), optionally the point array `SegmentCost`,
+ * Adds the point and cell arrays `SegmentId` (the cell array is the active
+ * scalars and no point array is, so that viewers such as ParaView colour the
+ * faces by label by default; cells that are not surface cells get -1),
+ * optionally the point array `SegmentCost`,
  * and field data `NumberOfSegments` to `output` (a copy of the input whose
  * cells `triangleCell` maps the triangles to).
  */

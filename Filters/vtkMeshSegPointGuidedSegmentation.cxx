@@ -336,6 +336,7 @@ int vtkMeshSegPointGuidedSegmentation::RequestData(
     std::copy(cells.begin(), cells.end(), cellLabels->GetPointer(0));
     output->GetCellData()->AddArray(cellLabels);
     output->GetCellData()->SetActiveScalars("SegmentId");
+    output->GetPointData()->SetActiveScalars(nullptr); // colour by the cell labels
   }
   seedsOutput->ShallowCopy(seeds->GetOutput(1));
 
