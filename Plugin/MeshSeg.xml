@@ -320,6 +320,8 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
+        <!-- The seeds as points (the plugin renders them as spheres). -->
+        <RepresentationType view="RenderView" type="Points" port="1" />
       </Hints>
     </SourceProxy>
 
@@ -640,6 +642,8 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
+        <!-- The seeds as points (the plugin renders them as spheres). -->
+        <RepresentationType view="RenderView" type="Points" port="1" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -12,4 +12,10 @@ if (MESHSEG_PVBATCH)
   set_tests_properties(MeshSegParaView-ProxyDefaults PROPERTIES
     LABELS "paraview"
     ENVIRONMENT "MESHSEG_PLUGIN=${MESHSEG_PLUGIN_FILE};PYTHONPATH=${MESHSEG_PYTHONPATH};${MESHSEG_PRELOAD_ENV}")
+  # Colouring and seed glyphs after Show, as the GUI's Apply makes them.
+  add_test(NAME MeshSegParaView-DisplayDefaults
+    COMMAND "${MESHSEG_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestDisplayDefaults.py")
+  set_tests_properties(MeshSegParaView-DisplayDefaults PROPERTIES
+    LABELS "paraview"
+    ENVIRONMENT "MESHSEG_PLUGIN=${MESHSEG_PLUGIN_FILE};MESHSEG_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../Data;${MESHSEG_PRELOAD_ENV}")
 endif ()

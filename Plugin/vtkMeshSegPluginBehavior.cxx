@@ -1,0 +1,236 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMeshSegPluginBehavior.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkProcessModule.h"
+#include "vtkPVArrayInformation.h"
+#include "vtkPVDataInformation.h"
+#include "vtkSMInputProperty.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMProxy.h"
+#include "vtkSMProxyManager.h"
+#include "vtkSMSessionProxyManager.h"
+#include "vtkSMSettings.h"
+#include "vtkSMSourceProxy.h"
+#include "vtkWeakPointer.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace
+{
+// Site settings have priority 1 and user settings the highest: both override
+// these defaults.
+constexpr double SettingsPriority = 0.5;
+
+// ".standard_presets.<array>" names the preset applied to a new colour map of
+// that array, ".array_lookup_tables.<array>.<property>" sets its properties
+// (vtkSMTransferFunctionManager::GetColorTransferFunction; ParaView 5.11 does
+// not take the Annotations property from there, see OnPropertyModified).
+const char* const CategoricalSettings = R"json({
+  "standard_presets": {
+    "SegmentId": "Brewer Qualitative Set1",
+    "SeedRole": "Brewer Qualitative Dark2"
+  },
+  "array_lookup_tables": {
+    "SegmentId": { "IndexedLookup": 1 },
+    "SeedRole": { "IndexedLookup": 1 }
+  }
+})json";
+
+// Values of the SeedRole array (meshseg::SeedRole) and their names.
+const char* const SeedRoleAnnotations[] = { "0", "centre", "1", "basic", "2", "lucky", "3",
+  "user" };
+
+constexpr double SeedPointSize = 12.0;
+
+std::vector<vtkWeakPointer<vtkSMSessionProxyManager>> ObservedProxyManagers;
+vtkNew<vtkCallbackCommand> RegistrationObserver;
+vtkNew<vtkCallbackCommand> SessionObserver;
+vtkNew<vtkCallbackCommand> PropertyObserver;
+
+bool IsMeshSegFilter(vtkSMProxy* producer)
+{
+  const char* group = producer ? producer->GetXMLGroup() : nullptr;
+  const char* name = producer ? producer->GetXMLName() : nullptr;
+  return group && name && std::strcmp(group, "filters") == 0 &&
+    std::strncmp(name, "MeshSeg", 7) == 0;
+}
+
+bool IsSeedsPort(vtkSMProxy* producer, unsigned int port)
+{
+  const char* group = producer ? producer->GetXMLGroup() : nullptr;
+  const char* name = producer ? producer->GetXMLName() : nullptr;
+  return port == 1 && group && name && std::strcmp(group, "filters") == 0 &&
+    (std::strcmp(name, "MeshSegPointGuidedSegmentation") == 0 ||
+      std::strcmp(name, "MeshSegSeedSelection") == 0);
+}
+
+// Adds an annotation for every label in the range of the representation's
+// SegmentId array (labels are 0..k-1, -1 for cells off the surface) to those
+// the colour map has.
+void AnnotateSegmentIds(vtkSMProxy* repr, vtkSMProxy* lut)
+{
+  vtkSMPropertyHelper input(repr, "Input");
+  vtkSMPropertyHelper colorArray(repr, "ColorArrayName");
+  auto* producer = vtkSMSourceProxy::SafeDownCast(input.GetAsProxy());
+  vtkPVDataInformation* dataInfo =
+    producer ? producer->GetDataInformation(input.GetOutputPort()) : nullptr;
+  vtkPVArrayInformation* arrayInfo = dataInfo
+    ? dataInfo->GetArrayInformation("SegmentId", colorArray.GetInputArrayAssociation())
+    : nullptr;
+  if (!arrayInfo || arrayInfo->GetNumberOfComponents() != 1)
+  {
+    return;
+  }
+  const double* range = arrayInfo->GetComponentRange(0);
+  if (!(range[0] <= range[1]) || range[1] - range[0] > 1024.0)
+  {
+    return; // empty, or not labels
+  }
+  vtkSMPropertyHelper annotations(lut, "Annotations");
+  std::map<long long, std::string> labels;
+  for (unsigned int i = 0; i + 1 < annotations.GetNumberOfElements(); i += 2)
+  {
+    labels[std::atoll(annotations.GetAsString(i))] = annotations.GetAsString(i + 1);
+  }
+  const std::size_t before = labels.size();
+  for (auto v = static_cast<long long>(range[0]); v <= static_cast<long long>(range[1]); ++v)
+  {
+    labels.emplace(v, std::to_string(v));
+  }
+  if (labels.size() == before)
+  {
+    return;
+  }
+  annotations.SetNumberOfElements(static_cast<unsigned int>(2 * labels.size()));
+  unsigned int i = 0;
+  for (const auto& label : labels)
+  {
+    annotations.Set(i++, std::to_string(label.first).c_str());
+    annotations.Set(i++, label.second.c_str());
+  }
+  lut->UpdateVTKObjects();
+}
+
+// A MeshSeg representation got its colour map (Show, or a pick in the colour
+// combo box). The GUI's Apply computes the annotations of categorical maps
+// afterwards, paraview.simple's Show does not: label the categories here, so
+// that every segment appears in the legend in both.
+void OnPropertyModified(vtkObject* caller, unsigned long, void*, void* callData)
+{
+  const char* property = static_cast<const char*>(callData);
+  auto* repr = vtkSMProxy::SafeDownCast(caller);
+  if (!repr || !property || std::strcmp(property, "LookupTable") != 0)
+  {
+    return;
+  }
+  vtkSMProxy* lut = vtkSMPropertyHelper(repr, "LookupTable", true).GetAsProxy();
+  if (!lut || vtkSMPropertyHelper(lut, "IndexedLookup", true).GetAsInt() != 1)
+  {
+    return;
+  }
+  const char* array = vtkSMPropertyHelper(repr, "ColorArrayName").GetInputArrayNameToProcess();
+  if (array && std::strcmp(array, "SeedRole") == 0)
+  {
+    vtkSMPropertyHelper annotations(lut, "Annotations");
+    if (annotations.GetNumberOfElements() == 0)
+    {
+      for (unsigned int i = 0; i < 8; ++i)
+      {
+        annotations.Set(i, SeedRoleAnnotations[i]);
+      }
+      lut->UpdateVTKObjects();
+    }
+  }
+  else if (array && std::strcmp(array, "SegmentId") == 0)
+  {
+    AnnotateSegmentIds(repr, lut);
+  }
+}
+
+void OnProxyRegistered(vtkObject*, unsigned long, void*, void* callData)
+{
+  auto* info = static_cast<vtkSMProxyManager::RegisteredProxyInformation*>(callData);
+  if (!info || info->Type != vtkSMProxyManager::RegisteredProxyInformation::PROXY ||
+    !info->Proxy || !info->GroupName || std::strcmp(info->GroupName, "representations") != 0)
+  {
+    return;
+  }
+  vtkSMProxy* repr = info->Proxy;
+  auto* input = vtkSMInputProperty::SafeDownCast(repr->GetProperty("Input"));
+  if (!input || input->GetNumberOfProxies() != 1 || !IsMeshSegFilter(input->GetProxy(0)))
+  {
+    return;
+  }
+  if (repr->GetProperty("LookupTable"))
+  {
+    repr->AddObserver(vtkCommand::PropertyModifiedEvent, PropertyObserver);
+  }
+  if (!IsSeedsPort(input->GetProxy(0), input->GetOutputPortForConnection(0)) ||
+    !repr->GetProperty("RenderPointsAsSpheres") || !repr->GetProperty("PointSize"))
+  {
+    return;
+  }
+  vtkSMPropertyHelper spheres(repr, "RenderPointsAsSpheres");
+  vtkSMPropertyHelper size(repr, "PointSize");
+  if (spheres.GetAsInt() != 0 || size.GetAsDouble() != 2.0) // not the defaults
+  {
+    return;
+  }
+  spheres.Set(1);
+  size.Set(SeedPointSize);
+  repr->UpdateVTKObjects();
+}
+
+void ObserveActiveSession()
+{
+  vtkSMProxyManager* pm = vtkSMProxyManager::GetProxyManager();
+  vtkSMSessionProxyManager* pxm = pm ? pm->GetActiveSessionProxyManager() : nullptr;
+  if (!pxm)
+  {
+    return;
+  }
+  for (const auto& observed : ObservedProxyManagers)
+  {
+    if (observed == pxm)
+    {
+      return;
+    }
+  }
+  ObservedProxyManagers.emplace_back(pxm);
+  pxm->AddObserver(vtkCommand::RegisterEvent, RegistrationObserver);
+}
+
+void OnActiveSessionChanged(vtkObject*, unsigned long, void*, void*)
+{
+  ObserveActiveSession();
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkMeshSegPluginInitialize()
+{
+  static bool initialized = false;
+  const auto type = vtkProcessModule::GetProcessType();
+  if (initialized ||
+    (type != vtkProcessModule::PROCESS_CLIENT && type != vtkProcessModule::PROCESS_BATCH))
+  {
+    return; // servers make no colour maps or representations of their own
+  }
+  initialized = true;
+
+  vtkSMSettings::GetInstance()->AddCollectionFromString(CategoricalSettings, SettingsPriority);
+
+  RegistrationObserver->SetCallback(OnProxyRegistered);
+  PropertyObserver->SetCallback(OnPropertyModified);
+  SessionObserver->SetCallback(OnActiveSessionChanged);
+  vtkSMProxyManager::GetProxyManager()->AddObserver(
+    vtkSMProxyManager::ActiveSessionChanged, SessionObserver);
+  ObserveActiveSession();
+}
