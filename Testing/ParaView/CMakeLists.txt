@@ -19,3 +19,22 @@ if (MESHSEG_PVBATCH)
     LABELS "paraview"
     ENVIRONMENT "MESHSEG_PLUGIN=${MESHSEG_PLUGIN_FILE};MESHSEG_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../Data;${MESHSEG_PRELOAD_ENV}")
 endif ()
+
+# The ParaView GUI itself, under the X server of Scripts/test.sh (xvfb-run):
+# paraview --dr --script=GUISegmentAnimal.py --exit, then the picture is
+# compared with Testing/Data/Baseline/TestGUISegmentAnimal.png.
+find_program(MESHSEG_PARAVIEW paraview)
+if (MESHSEG_PARAVIEW AND MESHSEG_ENABLE_SANITIZERS)
+  message(STATUS "MeshSeg: GUI test MeshSegParaView-GUI not added in the sanitizer build "
+    "(the Qt client with a preloaded ASan runtime is not verified there; the same "
+    "plugin code runs under ASan in the pvbatch tests)")
+elseif (MESHSEG_PARAVIEW)
+  add_test(NAME MeshSegParaView-GUI
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGUI.py"
+      "${MESHSEG_PARAVIEW}" "${MESHSEG_PLUGIN_FILE}" "${CMAKE_CURRENT_SOURCE_DIR}/../../Data"
+      "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/TestGUISegmentAnimal.png"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/GUI")
+  set_tests_properties(MeshSegParaView-GUI PROPERTIES
+    LABELS "paraview;gui"
+    TIMEOUT 300)
+endif ()
