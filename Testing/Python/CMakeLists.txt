@@ -20,3 +20,21 @@ foreach (_t IN ITEMS TestPythonImport TestSegmentationMetrics)
     endif ()
   endif ()
 endforeach ()
+
+# The scripts of Examples/Python, each run as the README says (PYTHONPATH set
+# to the build's package folder), writing into the build tree.
+set(_meshseg_examples_dir "${CMAKE_CURRENT_SOURCE_DIR}/../../Examples/Python")
+foreach (_e IN ITEMS segment_animal picked_seeds evaluate_against_truth)
+  add_test(NAME MeshSegExample-${_e}
+    COMMAND "${Python3_EXECUTABLE}" "${_meshseg_examples_dir}/${_e}.py"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/Examples/python3")
+  set_tests_properties(MeshSegExample-${_e} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${MESHSEG_PYTHONPATH};${MESHSEG_PRELOAD_ENV}" LABELS "python;example")
+  if (MESHSEG_PVPYTHON)
+    add_test(NAME MeshSegExample-${_e}-pvpython
+      COMMAND "${MESHSEG_PVPYTHON}" --force-offscreen-rendering "${_meshseg_examples_dir}/${_e}.py"
+        "${CMAKE_BINARY_DIR}/Testing/Temporary/Examples/pvpython")
+    set_tests_properties(MeshSegExample-${_e}-pvpython PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${MESHSEG_PYTHONPATH};${MESHSEG_PRELOAD_ENV}" LABELS "python;example")
+  endif ()
+endforeach ()
