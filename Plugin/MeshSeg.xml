@@ -152,6 +152,13 @@
         <BooleanDomain name="bool" />
         <Documentation>Also output MinimumCurvatureDirection and MaximumCurvatureDirection (unit vectors).</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Quadric Fit">
+        <Property name="NumberOfRings" />
+        <Property name="FitLinearTerms" />
+      </PropertyGroup>
+      <PropertyGroup label="Output">
+        <Property name="ComputePrincipalDirections" />
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
       </Hints>
