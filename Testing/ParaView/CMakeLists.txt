@@ -21,20 +21,31 @@ if (MESHSEG_PVBATCH)
 endif ()
 
 # The ParaView GUI itself, under the X server of Scripts/test.sh (xvfb-run):
-# paraview --dr --script=GUISegmentAnimal.py --exit, then the picture is
-# compared with Testing/Data/Baseline/TestGUISegmentAnimal.png.
+# pictures of its render view compared with Testing/Data/Baseline/TestGUI*.png
+# (TestGUI.py).
 find_program(MESHSEG_PARAVIEW paraview)
 if (MESHSEG_PARAVIEW AND MESHSEG_ENABLE_SANITIZERS)
   message(STATUS "MeshSeg: GUI test MeshSegParaView-GUI not added in the sanitizer build "
     "(the Qt client with a preloaded ASan runtime is not verified there; the same "
     "plugin code runs under ASan in the pvbatch tests)")
 elseif (MESHSEG_PARAVIEW)
-  add_test(NAME MeshSegParaView-GUI
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGUI.py"
-      "${MESHSEG_PARAVIEW}" "${MESHSEG_PLUGIN_FILE}" "${CMAKE_CURRENT_SOURCE_DIR}/../../Data"
-      "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/TestGUISegmentAnimal.png"
-      "${CMAKE_BINARY_DIR}/Testing/Temporary/GUI")
-  set_tests_properties(MeshSegParaView-GUI PROPERTIES
-    LABELS "paraview;gui"
-    TIMEOUT 300)
+  # GUI: paraview.simple in the GUI; GUIApply: the clicks (Apply, Filters menu)
+  # replayed by ParaView's test player.
+  foreach (_mode IN ITEMS script apply)
+    if (_mode STREQUAL "script")
+      set(_name MeshSegParaView-GUI)
+      set(_baseline TestGUISegmentAnimal.png)
+    else ()
+      set(_name MeshSegParaView-GUIApply)
+      set(_baseline TestGUIApplySegmentAnimal.png)
+    endif ()
+    add_test(NAME ${_name}
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGUI.py" ${_mode}
+        "${MESHSEG_PARAVIEW}" "${MESHSEG_PLUGIN_FILE}" "${CMAKE_CURRENT_SOURCE_DIR}/../../Data"
+        "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline/${_baseline}"
+        "${CMAKE_BINARY_DIR}/Testing/Temporary/GUI")
+    set_tests_properties(${_name} PROPERTIES
+      LABELS "paraview;gui"
+      TIMEOUT 300)
+  endforeach ()
 endif ()
