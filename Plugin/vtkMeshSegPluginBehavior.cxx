@@ -32,9 +32,11 @@ constexpr double SettingsPriority = 0.5;
 // that array, ".array_lookup_tables.<array>.<property>" sets its properties
 // (vtkSMTransferFunctionManager::GetColorTransferFunction; ParaView 5.11 does
 // not take the Annotations property from there, see OnPropertyModified).
+// KAAMS, ParaView's categorical preset, has 12 distinct colours: enough for
+// the default 10 seeds plus a centre.
 const char* const CategoricalSettings = R"json({
   "standard_presets": {
-    "SegmentId": "Brewer Qualitative Set1",
+    "SegmentId": "KAAMS",
     "SeedRole": "Brewer Qualitative Dark2"
   },
   "array_lookup_tables": {
@@ -71,9 +73,11 @@ bool IsSeedsPort(vtkSMProxy* producer, unsigned int port)
       std::strcmp(name, "MeshSegSeedSelection") == 0);
 }
 
-// Adds an annotation for every label in the range of the representation's
-// SegmentId array (labels are 0..k-1, -1 for cells off the surface) to those
-// the colour map has.
+// Makes the annotations of the colour map exactly the labels in the range of
+// the representation's SegmentId array (labels are 0..k-1, -1 for cells off
+// the surface), so that the legend lists the segments: the preset brings
+// annotations of its own (KAAMS: 0..11). Texts already given to these labels
+// are kept.
 void AnnotateSegmentIds(vtkSMProxy* repr, vtkSMProxy* lut)
 {
   vtkSMPropertyHelper input(repr, "Input");
@@ -93,20 +97,22 @@ void AnnotateSegmentIds(vtkSMProxy* repr, vtkSMProxy* lut)
   {
     return; // empty, or not labels
   }
+  const auto lo = static_cast<long long>(range[0]);
+  const auto hi = static_cast<long long>(range[1]);
   vtkSMPropertyHelper annotations(lut, "Annotations");
   std::map<long long, std::string> labels;
+  for (long long v = lo; v <= hi; ++v)
+  {
+    labels[v] = std::to_string(v);
+  }
   for (unsigned int i = 0; i + 1 < annotations.GetNumberOfElements(); i += 2)
   {
-    labels[std::atoll(annotations.GetAsString(i))] = annotations.GetAsString(i + 1);
-  }
-  const std::size_t before = labels.size();
-  for (auto v = static_cast<long long>(range[0]); v <= static_cast<long long>(range[1]); ++v)
-  {
-    labels.emplace(v, std::to_string(v));
-  }
-  if (labels.size() == before)
-  {
-    return;
+    const char* value = annotations.GetAsString(i);
+    const long long v = std::atoll(value);
+    if (v >= lo && v <= hi && std::to_string(v) == value)
+    {
+      labels[v] = annotations.GetAsString(i + 1);
+    }
   }
   annotations.SetNumberOfElements(static_cast<unsigned int>(2 * labels.size()));
   unsigned int i = 0;
