@@ -3,7 +3,7 @@
 # once by the top-level vtk_module_build (no second compile): the plugin adds
 # its client-server wrapping and the server-manager XML. On load, the
 # initializer sets display defaults the XML cannot express (categorical colour
-# maps for SegmentId / SeedRole, seeds as spheres; vtkMeshSegPluginBehavior.h).
+# maps for SegmentId / SeedRole, seeds as large points; vtkMeshSegPluginBehavior.h).
 paraview_add_plugin(MeshSeg
   REQUIRED_ON_SERVER
   VERSION "${MeshSeg_VERSION}"

@@ -327,7 +327,7 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
-        <!-- The seeds as points (the plugin renders them as spheres). -->
+        <!-- The seeds as points (the plugin makes them 12 pixels large). -->
         <RepresentationType view="RenderView" type="Points" port="1" />
       </Hints>
     </SourceProxy>
@@ -649,7 +649,7 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
-        <!-- The seeds as points (the plugin renders them as spheres). -->
+        <!-- The seeds as points (the plugin makes them 12 pixels large). -->
         <RepresentationType view="RenderView" type="Points" port="1" />
       </Hints>
     </SourceProxy>

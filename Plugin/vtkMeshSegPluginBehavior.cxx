@@ -32,11 +32,12 @@ constexpr double SettingsPriority = 0.5;
 // that array, ".array_lookup_tables.<array>.<property>" sets its properties
 // (vtkSMTransferFunctionManager::GetColorTransferFunction; ParaView 5.11 does
 // not take the Annotations property from there, see OnPropertyModified).
-// KAAMS, ParaView's categorical preset, has 12 distinct colours: enough for
-// the default 10 seeds plus a centre.
+// Paired has 11 colours, none of them white (KAAMS starts with white, the
+// colour of an unsegmented mesh): enough for the default 10 seeds plus a
+// centre.
 const char* const CategoricalSettings = R"json({
   "standard_presets": {
-    "SegmentId": "KAAMS",
+    "SegmentId": "Brewer Qualitative Paired",
     "SeedRole": "Brewer Qualitative Dark2"
   },
   "array_lookup_tables": {
@@ -75,9 +76,8 @@ bool IsSeedsPort(vtkSMProxy* producer, unsigned int port)
 
 // Makes the annotations of the colour map exactly the labels in the range of
 // the representation's SegmentId array (labels are 0..k-1, -1 for cells off
-// the surface), so that the legend lists the segments: the preset brings
-// annotations of its own (KAAMS: 0..11). Texts already given to these labels
-// are kept.
+// the surface), so that the legend lists the segments (a preset may bring
+// annotations of its own). Texts already given to these labels are kept.
 void AnnotateSegmentIds(vtkSMProxy* repr, vtkSMProxy* lut)
 {
   vtkSMPropertyHelper input(repr, "Input");
@@ -179,17 +179,17 @@ void OnProxyRegistered(vtkObject*, unsigned long, void*, void* callData)
     repr->AddObserver(vtkCommand::PropertyModifiedEvent, PropertyObserver);
   }
   if (!IsSeedsPort(input->GetProxy(0), input->GetOutputPortForConnection(0)) ||
-    !repr->GetProperty("RenderPointsAsSpheres") || !repr->GetProperty("PointSize"))
+    !repr->GetProperty("PointSize"))
   {
     return;
   }
-  vtkSMPropertyHelper spheres(repr, "RenderPointsAsSpheres");
+  // Points as spheres would hide the seeds that face the camera: VTK 9.2
+  // draws the sphere impostors behind a surface through the same vertex.
   vtkSMPropertyHelper size(repr, "PointSize");
-  if (spheres.GetAsInt() != 0 || size.GetAsDouble() != 2.0) // not the defaults
+  if (size.GetAsDouble() != 2.0) // not the default
   {
     return;
   }
-  spheres.Set(1);
   size.Set(SeedPointSize);
   repr->UpdateVTKObjects();
 }

@@ -13,10 +13,12 @@
  *    values annotated centre, basic, lucky, user). ParaView reads these
  *    settings whenever it creates the colour map for an array of that name;
  *    a user's own saved default for the array still wins;
- *  - watches representation registration, and shows the seeds (output port 1
+ *  - watches representation registration: shows the seeds (output port 1
  *    of Seed Selection and Point Guided Segmentation, made Points by the XML
- *    hint RepresentationType) as spheres of 12 pixels, unless the
- *    representation's point properties were already changed (a loaded state).
+ *    hint RepresentationType) as points of 12 pixels, unless the point size
+ *    was already changed (a loaded state), and annotates the categories of
+ *    the colour maps of MeshSeg representations (one legend entry per
+ *    segment; the seed roles by name).
  */
 #ifndef vtkMeshSegPluginBehavior_h
 #define vtkMeshSegPluginBehavior_h

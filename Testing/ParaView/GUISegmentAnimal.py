@@ -23,7 +23,7 @@ try:
     report["color"] = list(display.ColorArrayName)
     report["categorical"] = int(display.LookupTable.InterpretValuesAsCategories)
     report["annotations"] = list(display.LookupTable.Annotations)
-    report["seeds"] = ["Points" if seeds.Representation == "Points" else "other", int(seeds.RenderPointsAsSpheres), float(seeds.PointSize)]
+    report["seeds"] = ["Points" if seeds.Representation == "Points" else "other", float(seeds.PointSize)]
     info = segments.GetDataInformation().DataInformation.GetFieldDataInformation()
     report["segments"] = int(info.GetArrayInformation("NumberOfSegments").GetComponentRange(0)[0])
 

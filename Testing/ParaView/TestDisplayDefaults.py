@@ -4,7 +4,7 @@ The filters are shown through paraview.simple's Show, which goes through
 vtkSMParaViewPipelineControllerWithRendering as the GUI's Apply does: the
 segments must be coloured by the cell array SegmentId with a categorical
 colour map that has one annotation per segment, and the seeds (output port 1)
-must be drawn as point spheres coloured by their role.
+must be drawn as large points coloured by their role.
 """
 import os
 from paraview.simple import *  # noqa: F401,F403
@@ -39,7 +39,7 @@ def check_segments(proxy, view):
 def check_seeds(proxy, view, k):
     display = Show(OutputPort(proxy, 1), view)  # noqa: F405
     assert display.Representation == "Points", display.Representation
-    assert display.RenderPointsAsSpheres == 1
+    assert display.RenderPointsAsSpheres == 0  # spheres hide seeds facing the camera
     assert display.PointSize >= 8, display.PointSize
     assert list(display.ColorArrayName) == ["POINTS", "SeedRole"], display.ColorArrayName
     lut = display.LookupTable
@@ -57,7 +57,7 @@ Show(reader, view)  # noqa: F405
 pgs = PointGuidedSegmentation(Input=reader)  # noqa: F405
 display, k = check_segments(pgs, view)
 check_seeds(pgs, view, k)
-print("Point Guided Segmentation:", k, "segments, categorical, seeds as spheres")
+print("Point Guided Segmentation:", k, "segments, categorical, seeds as large points")
 
 # The step-by-step chain ends in Seed Guided Segmentation; Seed Selection's
 # port 1 holds the seeds.

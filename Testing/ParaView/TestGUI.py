@@ -60,7 +60,7 @@ if mode == "script":
     assert report["categorical"] == 1, report
     k = report["segments"]
     assert k >= 2 and report["annotations"] == [s for i in range(k) for s in (str(i), str(i))], report
-    assert report["seeds"][0] == "Points" and report["seeds"][1] == 1 and report["seeds"][2] >= 8, report
+    assert report["seeds"][0] == "Points" and report["seeds"][1] >= 8, report
 elif mode == "apply":
     status, log = run_paraview([
         "--plugin-search-paths=" + os.path.dirname(plugin), "--plugins=MeshSeg",
