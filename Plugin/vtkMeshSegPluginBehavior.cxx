@@ -132,7 +132,8 @@ void OnPropertyModified(vtkObject* caller, unsigned long, void*, void* callData)
 {
   const char* property = static_cast<const char*>(callData);
   auto* repr = vtkSMProxy::SafeDownCast(caller);
-  if (!repr || !property || std::strcmp(property, "LookupTable") != 0)
+  if (!repr || !property || std::strcmp(property, "LookupTable") != 0 ||
+    !repr->GetProperty("ColorArrayName"))
   {
     return;
   }

@@ -24,13 +24,10 @@ endif ()
 # pictures of its render view compared with Testing/Data/Baseline/TestGUI*.png
 # (TestGUI.py).
 find_program(MESHSEG_PARAVIEW paraview)
-if (MESHSEG_PARAVIEW AND MESHSEG_ENABLE_SANITIZERS)
-  message(STATUS "MeshSeg: GUI test MeshSegParaView-GUI not added in the sanitizer build "
-    "(the Qt client with a preloaded ASan runtime is not verified there; the same "
-    "plugin code runs under ASan in the pvbatch tests)")
-elseif (MESHSEG_PARAVIEW)
+if (MESHSEG_PARAVIEW)
   # GUI: paraview.simple in the GUI; GUIApply: the clicks (Apply, Filters menu)
-  # replayed by ParaView's test player.
+  # replayed by ParaView's test player. In the sanitizer build the GUI gets
+  # the ASan runtime preloaded, as pvbatch does.
   foreach (_mode IN ITEMS script apply)
     if (_mode STREQUAL "script")
       set(_name MeshSegParaView-GUI)
@@ -46,6 +43,7 @@ elseif (MESHSEG_PARAVIEW)
         "${CMAKE_BINARY_DIR}/Testing/Temporary/GUI")
     set_tests_properties(${_name} PROPERTIES
       LABELS "paraview;gui"
+      ENVIRONMENT "${MESHSEG_PRELOAD_ENV}"
       TIMEOUT 300)
   endforeach ()
 endif ()
