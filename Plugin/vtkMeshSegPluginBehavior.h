@@ -9,8 +9,7 @@
  * (paraview, pvpython, pvbatch; not on pvserver) it
  *  - adds a settings collection, below the site and user settings, that makes
  *    the colour maps of the arrays `SegmentId` and `SeedRole` categorical
- *    (InterpretValuesAsCategories, a qualitative preset; SeedRole's four
- *    values annotated centre, basic, lucky, user). ParaView reads these
+ *    (InterpretValuesAsCategories and a qualitative preset). ParaView reads these
  *    settings whenever it creates the colour map for an array of that name;
  *    a user's own saved default for the array still wins;
  *  - watches representation registration: shows the seeds (output port 1
