@@ -152,6 +152,13 @@
         <BooleanDomain name="bool" />
         <Documentation>Also output MinimumCurvatureDirection and MaximumCurvatureDirection (unit vectors).</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Quadric Fit">
+        <Property name="NumberOfRings" />
+        <Property name="FitLinearTerms" />
+      </PropertyGroup>
+      <PropertyGroup label="Output">
+        <Property name="ComputePrincipalDirections" />
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
       </Hints>
@@ -320,6 +327,8 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
+        <!-- The seeds as points (the plugin makes them 12 pixels large). -->
+        <RepresentationType view="RenderView" type="Points" port="1" />
       </Hints>
     </SourceProxy>
 
@@ -640,6 +649,8 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
+        <!-- The seeds as points (the plugin makes them 12 pixels large). -->
+        <RepresentationType view="RenderView" type="Points" port="1" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>
