@@ -213,10 +213,17 @@
         </EnumerationDomain>
         <Documentation>Geodesic distance used for A.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads"
+                         command="SetNumberOfThreads" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="64" />
+        <Documentation>Threads of the geodesic solver: 0 automatic (two on a machine with two cores or more), 1 none. The heat method factorises its systems and solves blocks of sample fields concurrently; the result does not depend on it.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Distance Function">
         <Property name="Mode" />
         <Property name="NumberOfSamples" />
         <Property name="GeodesicMethod" />
+        <Property name="NumberOfThreads" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
@@ -533,6 +540,12 @@
         </EnumerationDomain>
         <Documentation>Geodesic distance of the average geodesic distance.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads"
+                         command="SetNumberOfThreads" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="64" />
+        <Documentation>Threads of the geodesic solver: 0 automatic (two on a machine with two cores or more), 1 none. The heat method factorises its systems and solves blocks of sample fields concurrently; the result does not depend on it.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfRings" label="Number Of Rings"
                          command="SetNumberOfRings" number_of_elements="1" default_values="2"
                          panel_visibility="advanced">
@@ -628,6 +641,7 @@
         <Property name="FeaturePointMode" />
         <Property name="NumberOfSamples" />
         <Property name="GeodesicMethod" />
+        <Property name="NumberOfThreads" />
         <Property name="NumberOfRings" />
         <Property name="FitLinearTerms" />
       </PropertyGroup>
