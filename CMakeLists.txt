@@ -74,7 +74,7 @@ endif ()
 set(_meshseg_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
   FiltersCore FiltersGeneral FiltersModeling FiltersSources FiltersExtraction
-  IOCore IOGeometry IOLegacy IOPLY IOXML IOImage
+  IOCore IOGeometry IOLegacy IOPLY IOXML IOImage ParallelCore
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
   TestingCore TestingRendering)

@@ -59,8 +59,13 @@ int vtkMeshSegGeodesicDistance::FillInputPortInformation(int port, vtkInformatio
 
 //------------------------------------------------------------------------------
 int vtkMeshSegGeodesicDistance::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  int status = 1;
+  if (vtkMeshSegInternal::RunOnGatheredMesh(this, request, inputVector, outputVector, status))
+  {
+    return status; // a distributed mesh, computed whole on rank 0
+  }
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkDataSet* picked = vtkDataSet::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);

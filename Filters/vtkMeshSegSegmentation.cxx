@@ -82,8 +82,13 @@ void vtkMeshSegSegmentation::SetToPaperLiteral()
 
 //------------------------------------------------------------------------------
 int vtkMeshSegSegmentation::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  int status = 1;
+  if (vtkMeshSegInternal::RunOnGatheredMesh(this, request, inputVector, outputVector, status))
+  {
+    return status; // a distributed mesh, computed whole on rank 0
+  }
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();

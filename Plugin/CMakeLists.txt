@@ -4,6 +4,7 @@
 # its client-server wrapping and the server-manager XML.
 paraview_add_plugin(MeshSeg
   REQUIRED_ON_SERVER
+  REQUIRED_ON_CLIENT
   VERSION "${MeshSeg_VERSION}"
   MODULES MeshSeg::Filters
   SERVER_MANAGER_XML MeshSeg.xml
