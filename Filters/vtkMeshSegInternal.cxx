@@ -463,8 +463,15 @@ vtkSmartPointer<vtkAbstractArray> Restrict(
  */
 std::string ToBytes(vtkPolyData* data)
 {
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(data);
+  if (!copy->GetPoints())
+  {
+    vtkNew<vtkPoints> none; // the reader wants a Points element
+    copy->SetPoints(none);
+  }
   vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(data);
+  writer->SetInputData(copy);
   writer->WriteToOutputStringOn();
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToNone();

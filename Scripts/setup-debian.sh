@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build g++ git
-  paraview paraview-dev python3-paraview python3-numpy python3-mpi4py
+  paraview paraview-dev python3-paraview python3-numpy python3-mpi4py mpi-default-bin
   libeigen3-dev libgtest-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0 libqt5svg5
   # paraview-dev's CMake files look for these without depending on them:

@@ -13,3 +13,61 @@ if (MESHSEG_PVBATCH)
     LABELS "paraview"
     ENVIRONMENT "MESHSEG_PLUGIN=${MESHSEG_PLUGIN_FILE};PYTHONPATH=${MESHSEG_PYTHONPATH};${MESHSEG_PRELOAD_ENV}")
 endif ()
+
+# Client-server and MPI. The environment lets Open MPI run as root and with
+# more ranks than cores (other MPIs ignore it).
+find_program(MESHSEG_PVSERVER pvserver)
+find_program(MESHSEG_PVPYTHON pvpython)
+find_program(MESHSEG_MPIEXEC NAMES mpiexec mpirun)
+set(_meshseg_pv_env
+  "MESHSEG_PLUGIN=${MESHSEG_PLUGIN_FILE}"
+  "MESHSEG_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../Data"
+  "PYTHONPATH=${MESHSEG_PYTHONPATH}"
+  "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  "OMPI_MCA_rmaps_base_oversubscribe=1"
+  ${MESHSEG_PRELOAD_ENV})
+# A test that only says why it cannot run (CTest shows it as skipped).
+function (meshseg_skipped_test name reason)
+  add_test(NAME "${name}" COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: ${reason}")
+  set_tests_properties("${name}" PROPERTIES LABELS "paraview" SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endfunction ()
+
+# pvserver on a free loopback port, pvpython client (RunWithServer.py starts
+# the server, waits for it to listen, always stops it, and has time limits).
+if (MESHSEG_PVSERVER AND MESHSEG_PVPYTHON)
+  add_test(NAME MeshSegParaView-ClientServer
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunWithServer.py"
+      --pvserver "${MESHSEG_PVSERVER}" --pvpython "${MESHSEG_PVPYTHON}" --timeout 150
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.py")
+  set_tests_properties(MeshSegParaView-ClientServer PROPERTIES
+    LABELS "paraview" TIMEOUT 240 ENVIRONMENT "${_meshseg_pv_env}"
+    FAIL_REGULAR_EXPRESSION "ERR\\|")
+else ()
+  meshseg_skipped_test(MeshSegParaView-ClientServer "pvserver or pvpython not found")
+endif ()
+
+# MPI: pvbatch on 2 ranks, and a pvserver on 2 ranks with a pvpython client.
+if (MESHSEG_MPIEXEC AND MESHSEG_PVBATCH)
+  add_test(NAME MeshSegParaView-MPISegmentation
+    COMMAND "${MESHSEG_MPIEXEC}" -n 2 "${MESHSEG_PVBATCH}" --mpi --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestMPISegmentation.py")
+  set_tests_properties(MeshSegParaView-MPISegmentation PROPERTIES
+    LABELS "paraview;mpi" TIMEOUT 240 ENVIRONMENT "${_meshseg_pv_env}"
+    FAIL_REGULAR_EXPRESSION "ERR\\|")
+else ()
+  meshseg_skipped_test(MeshSegParaView-MPISegmentation
+    "mpiexec not found (Debian: apt-get install mpi-default-bin)")
+endif ()
+if (MESHSEG_MPIEXEC AND MESHSEG_PVSERVER AND MESHSEG_PVPYTHON)
+  add_test(NAME MeshSegParaView-ClientServerMPI
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunWithServer.py"
+      --pvserver "${MESHSEG_PVSERVER}" --pvpython "${MESHSEG_PVPYTHON}" --timeout 150
+      --mpiexec "${MESHSEG_MPIEXEC}" --np 2
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.py")
+  set_tests_properties(MeshSegParaView-ClientServerMPI PROPERTIES
+    LABELS "paraview;mpi" TIMEOUT 240 ENVIRONMENT "${_meshseg_pv_env}"
+    FAIL_REGULAR_EXPRESSION "ERR\\|")
+else ()
+  meshseg_skipped_test(MeshSegParaView-ClientServerMPI
+    "mpiexec, pvserver or pvpython not found (Debian: apt-get install mpi-default-bin)")
+endif ()

@@ -59,6 +59,11 @@ owners = array(sm.Fetch(ProcessIdScalars(Input=reader)), "ProcessId", cells=Fals
 assert len(owners) == 3002 and (owners == 0).all(), np.bincount(owners)
 print("the reader read the mesh once, on rank 0")
 
+# The whole mesh on rank 0 and an empty piece on rank 1.
+result = sm.Fetch(PointGuidedSegmentation(Input=reader))  # noqa: F405
+assert np.array_equal(array(result, "SegmentId"), ref_cells)
+print("on the reader's output (all on rank 0): the one-process labels")
+
 
 def spread(source):
     """Spreads `source` over the ranks; checks both have a part."""
