@@ -52,7 +52,7 @@ if (MESHSEG_MPIEXEC AND MESHSEG_PVBATCH)
     COMMAND "${MESHSEG_MPIEXEC}" -n 2 "${MESHSEG_PVBATCH}" --mpi --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/TestMPISegmentation.py")
   set_tests_properties(MeshSegParaView-MPISegmentation PROPERTIES
-    LABELS "paraview;mpi" TIMEOUT 240 ENVIRONMENT "${_meshseg_pv_env}"
+    LABELS "paraview;mpi" TIMEOUT 240 PROCESSORS 2 ENVIRONMENT "${_meshseg_pv_env}"
     FAIL_REGULAR_EXPRESSION "ERR\\|")
 else ()
   meshseg_skipped_test(MeshSegParaView-MPISegmentation
@@ -65,7 +65,7 @@ if (MESHSEG_MPIEXEC AND MESHSEG_PVSERVER AND MESHSEG_PVPYTHON)
       --mpiexec "${MESHSEG_MPIEXEC}" --np 2
       "${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.py")
   set_tests_properties(MeshSegParaView-ClientServerMPI PROPERTIES
-    LABELS "paraview;mpi" TIMEOUT 240 ENVIRONMENT "${_meshseg_pv_env}"
+    LABELS "paraview;mpi" TIMEOUT 240 PROCESSORS 2 ENVIRONMENT "${_meshseg_pv_env}"
     FAIL_REGULAR_EXPRESSION "ERR\\|")
 else ()
   meshseg_skipped_test(MeshSegParaView-ClientServerMPI
