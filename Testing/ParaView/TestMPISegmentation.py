@@ -48,6 +48,13 @@ ref_curv = meshseg.vtkMeshSegCurvatures()
 ref_curv.SetInputConnection(ref_reader.GetOutputPort())
 ref_curv.Update()
 ref_mean = array(ref_curv.GetOutput(), "MeanCurvature", cells=False)
+ref_geo = meshseg.vtkMeshSegGeodesicDistance()
+ref_geo.SetInputConnection(ref_reader.GetOutputPort())
+ref_geo.AddSourceId(0)
+ref_geo.AddSourceId(2000)
+ref_geo.SetMethodToExact()
+ref_geo.Update()
+ref_distance = array(ref_geo.GetOutput(), "GeodesicDistance", cells=False)
 assert len(ref_cells) == 6000 and ref_count >= 2, (len(ref_cells), ref_count)
 
 # The reader reads once: 6000 cells in all (12000 if both ranks read), all
@@ -98,6 +105,12 @@ curvatures = sm.Fetch(CurvaturesTwoRing(Input=surface))  # noqa: F405
 mean = array(curvatures, "MeanCurvature", cells=False)
 assert np.array_equal(mean, ref_mean[array(curvatures, "GlobalPointIds", cells=False)])
 print("with global ids: the curvatures equal the one-process ones at every point")
+
+# Source point ids are ids of the gathered mesh: with global ids, the file's.
+geodesic = sm.Fetch(GeodesicDistance(Input=surface, SourcePointIds=[0, 2000], Method="Exact"))  # noqa: F405
+distance = array(geodesic, "GeodesicDistance", cells=False)
+assert np.array_equal(distance, ref_distance[array(geodesic, "GlobalPointIds", cells=False)])
+print("with global ids: the geodesic distances from points 0 and 2000 equal the one-process ones")
 
 # The steps as separate filters: each gathers the arrays the previous one
 # added (exactly: they travel in binary) and the seeds go to rank 0 only.
