@@ -489,7 +489,8 @@ vtkSmartPointer<vtkPolyData> FromBytes(const std::string& bytes)
 }
 
 /// Every rank's `bytes`, on rank 0 (empty elsewhere).
-std::vector<std::string> GatherBytes(vtkMultiProcessController* controller, const std::string& bytes)
+std::vector<std::string> GatherBytes(
+  vtkMultiProcessController* controller, const std::string& bytes)
 {
   const int size = controller->GetNumberOfProcesses();
   long long length = static_cast<long long>(bytes.size());
@@ -733,7 +734,8 @@ vtkSmartPointer<vtkPolyData> MergePieces(
     const vtkIdType nv = piece->GetNumberOfVerts();
     const vtkIdType nl = piece->GetNumberOfLines();
     const vtkIdType np = piece->GetNumberOfPolys();
-    const int kind = g.second < nv ? 0 : (g.second < nv + nl ? 1 : (g.second < nv + nl + np ? 2 : 3));
+    const int kind =
+      g.second < nv ? 0 : (g.second < nv + nl ? 1 : (g.second < nv + nl + np ? 2 : 3));
     const auto it = byPoints.find(std::make_pair(kind, ptIds));
     if (it != byPoints.end())
     {
@@ -984,7 +986,8 @@ bool RunOnGatheredMesh(vtkAlgorithm* self, vtkInformation* request,
     }
     for (int port = 0; port < self->GetNumberOfOutputPorts(); ++port)
     {
-      vtkDataObject* local = outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT());
+      vtkDataObject* local =
+        outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT());
       vtkSmartPointer<vtkDataObject> data = vtk::TakeSmartPointer(local->NewInstance());
       vtkNew<vtkInformation> info;
       info->Set(vtkDataObject::DATA_OBJECT(), data);
@@ -1015,7 +1018,8 @@ bool RunOnGatheredMesh(vtkAlgorithm* self, vtkInformation* request,
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   for (int port = 1; port < self->GetNumberOfOutputPorts(); ++port)
   {
-    vtkDataObject* local = outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT());
+    vtkDataObject* local =
+      outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT());
     local->Initialize();
     if (rank == 0 && code == 1)
     {

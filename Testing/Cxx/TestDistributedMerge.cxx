@@ -209,13 +209,16 @@ void TestWithIds(vtkPolyData* mesh)
     int wrong = 0;
     for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
     {
-      wrong += maps[r].Points[static_cast<std::size_t>(i)] != static_cast<vtkIdType>(gp->GetTuple1(i));
+      wrong += maps[r].Points[static_cast<std::size_t>(i)] !=
+        static_cast<vtkIdType>(gp->GetTuple1(i));
     }
     for (vtkIdType c = 0; c < piece->GetNumberOfCells(); ++c)
     {
-      wrong += maps[r].Cells[static_cast<std::size_t>(c)] != static_cast<vtkIdType>(gc->GetTuple1(c));
+      wrong += maps[r].Cells[static_cast<std::size_t>(c)] !=
+        static_cast<vtkIdType>(gc->GetTuple1(c));
     }
-    CHECK(wrong == 0, wrong << " points or cells (ghosts included) of piece " << r << " mapped wrongly");
+    CHECK(wrong == 0,
+      wrong << " points or cells (ghosts included) of piece " << r << " mapped wrongly");
   }
   auto* value = vtkDoubleArray::SafeDownCast(merged->GetPointData()->GetArray("Value"));
   CHECK(value && value->GetValue(17) == 17.25, "point arrays of all pieces are merged");
@@ -236,7 +239,8 @@ void TestWithIds(vtkPolyData* mesh)
     vtkPolyData* piece = pieces[r == 3 ? 0 : 1];
     vtkNew<vtkPolyData> carrier;
     vtkMeshSegInternal::PieceArrays(merged, result, maps[r], carrier);
-    CHECK(!carrier->GetFieldData()->GetAbstractArray("PValue"), "passed-through arrays are not sent");
+    CHECK(!carrier->GetFieldData()->GetAbstractArray("PValue"),
+      "passed-through arrays are not sent");
     vtkNew<vtkPolyData> out;
     vtkMeshSegInternal::AddPieceArrays(carrier, piece, out);
     CHECK(out->GetNumberOfPoints() == piece->GetNumberOfPoints() &&
@@ -284,7 +288,8 @@ void TestWithIds(vtkPolyData* mesh)
   CHECK(gotLabel && gotReal && out->GetCellData()->GetScalars() == gotLabel, "cell arrays added");
   if (gotLabel && gotReal)
   {
-    CHECK(gotLabel->GetValue(0) == -1 && std::isnan(gotReal->GetValue(0)), "missing cell: -1 / NaN");
+    CHECK(gotLabel->GetValue(0) == -1 && std::isnan(gotReal->GetValue(0)),
+      "missing cell: -1 / NaN");
     const vtkIdType c = map.Cells[5];
     CHECK(gotLabel->GetValue(5) == c % 5 && gotReal->GetValue(5) == 0.5 * static_cast<double>(c),
       "cell values follow the map");
