@@ -6,6 +6,7 @@
 # maps for SegmentId / SeedRole, seeds as large points; vtkMeshSegPluginBehavior.h).
 paraview_add_plugin(MeshSeg
   REQUIRED_ON_SERVER
+  REQUIRED_ON_CLIENT
   VERSION "${MeshSeg_VERSION}"
   MODULES MeshSeg::Filters
   SERVER_MANAGER_XML MeshSeg.xml
