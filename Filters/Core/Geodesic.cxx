@@ -30,8 +30,7 @@ GeodesicSolver::GeodesicSolver(
     throw Error("GeodesicSolver: threads must be >= 0 (0 = automatic), got " +
       std::to_string(threads));
   }
-  this->Threads = threads > 0 ? threads
-                              : (std::thread::hardware_concurrency() >= 2 ? 2 : 1);
+  this->Threads = ResolveThreadCount(threads);
   Topo = std::make_unique<TriMeshTopology>(V, F);
   switch (method)
   {

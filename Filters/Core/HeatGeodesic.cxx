@@ -523,8 +523,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(
 
   start = Clock::now();
   std::vector<std::unique_ptr<Cholesky>> factors(systems.size());
-  const unsigned hardware = std::thread::hardware_concurrency();
-  const bool parallel = opts.threads > 1 || (opts.threads == 0 && hardware >= 2);
+  const bool parallel = ResolveThreadCount(opts.threads) > 1;
   if (parallel)
   {
     std::vector<std::exception_ptr> failed(systems.size());

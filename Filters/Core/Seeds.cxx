@@ -448,19 +448,18 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
     {
       needCurvature = needCurvature || (taken[r] > 0 && !isSeed[runs[r].Centre]);
     }
-    std::vector<double> kmin;
-    if (needCurvature && minCurvature)
-    {
-      kmin = *minCurvature;
-    }
-    else if (needCurvature)
+    // The given curvatures, else fitted here (only when the rule needs them).
+    std::vector<double> fitted;
+    const std::vector<double>* kmin = minCurvature;
+    if (needCurvature && !kmin)
     {
       ProgressCallback sub;
       if (progress)
       {
         sub = [&progress](double x) { return progress(0.4 + 0.5 * x); };
       }
-      kmin = ComputeCurvatures(topo, V, CurvatureOptions{}, sub).MinCurvature;
+      fitted = ComputeCurvatures(topo, V, CurvatureOptions{}, sub).MinCurvature;
+      kmin = &fitted;
     }
     std::vector<double> concavity(nv, 0.0);
     std::vector<double> dist(nv, kInf);
@@ -484,7 +483,7 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
       const double floor = run.Size > 0.0 ? options.CentreCurvatureFloor / run.Size : 0.0;
       for (const Index* q = b; q != e; ++q)
       {
-        concavity[*q] = std::max(0.0, -kmin[*q] - floor);
+        concavity[*q] = std::max(0.0, -(*kmin)[*q] - floor);
         target[*q] = isSeed[*q];
       }
       const double cost =

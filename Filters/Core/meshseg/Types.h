@@ -15,6 +15,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace meshseg
 {
@@ -62,6 +63,18 @@ inline void ReportProgress(const ProgressCallback& progress, double fraction)
   {
     throw Aborted();
   }
+}
+
+/// Threads to use for a requested count: the count itself when > 0; 0 means
+/// automatic, two on a machine with two cores or more, else one; a negative
+/// count means one.
+inline int ResolveThreadCount(int requested)
+{
+  if (requested > 0)
+  {
+    return requested;
+  }
+  return requested == 0 && std::thread::hardware_concurrency() >= 2 ? 2 : 1;
 }
 
 } // namespace meshseg
