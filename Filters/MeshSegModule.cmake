@@ -10,6 +10,7 @@ set(classes
   vtkMeshSegCurvatures
   vtkMeshSegFeaturePoints
   vtkMeshSegGeodesicDistance
+  vtkMeshSegMeshAlgorithm
   vtkMeshSegOFFReader
   vtkMeshSegPointGuidedSegmentation
   vtkMeshSegSeedSelection

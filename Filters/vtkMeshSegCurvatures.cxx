@@ -39,29 +39,11 @@ void AddVector(vtkPolyData* output, const char* name, const meshseg::Points& val
 }
 
 //------------------------------------------------------------------------------
-int vtkMeshSegCurvatures::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMeshSegCurvatures::ExecuteMesh(
+  vtkPolyData* input, vtkDataSet* vtkNotUsed(points), vtkPolyData* output, vtkPolyData*)
 {
-  int status = 1;
-  if (vtkMeshSegInternal::RunOnGatheredMesh(this, request, inputVector, outputVector, status))
-  {
-    return status; // a distributed mesh, computed whole on rank 0
-  }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  meshseg::Points V;
-  meshseg::Triangles F;
-  std::string error;
-  switch (vtkMeshSegInternal::PrepareInput(this, input, output, V, F, error))
-  {
-    case vtkMeshSegInternal::InputStatus::Empty:
-      return 1;
-    case vtkMeshSegInternal::InputStatus::Error:
-      vtkErrorMacro("Cannot compute curvatures: " << error);
-      return 0;
-    case vtkMeshSegInternal::InputStatus::Ready:
-      break;
-  }
+  const meshseg::Points& V = this->PreparedMesh().V;
+  const meshseg::Triangles& F = this->PreparedMesh().F;
 
   meshseg::CurvatureResult result;
   try
@@ -110,4 +92,10 @@ void vtkMeshSegCurvatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FitLinearTerms: " << (this->FitLinearTerms ? "On" : "Off") << "\n";
   os << indent << "ComputePrincipalDirections: " << (this->ComputePrincipalDirections ? "On" : "Off")
      << "\n";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMeshSegCurvatures::GetActionDescription() const
+{
+  return "compute curvatures";
 }

@@ -30,13 +30,13 @@
 #define vtkMeshSegCurvatures_h
 
 #include "MeshSegFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSegMeshAlgorithm.h"
 
-class MESHSEGFILTERS_EXPORT vtkMeshSegCurvatures : public vtkPolyDataAlgorithm
+class MESHSEGFILTERS_EXPORT vtkMeshSegCurvatures : public vtkMeshSegMeshAlgorithm
 {
 public:
   static vtkMeshSegCurvatures* New();
-  vtkTypeMacro(vtkMeshSegCurvatures, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMeshSegCurvatures, vtkMeshSegMeshAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -72,7 +72,9 @@ protected:
   vtkMeshSegCurvatures() = default;
   ~vtkMeshSegCurvatures() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int ExecuteMesh(vtkPolyData* mesh, vtkDataSet* points, vtkPolyData* output,
+    vtkPolyData* secondOutput) override;
+  const char* GetActionDescription() const override;
 
   int NumberOfRings = 2;
   bool FitLinearTerms = true;

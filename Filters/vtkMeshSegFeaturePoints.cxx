@@ -58,29 +58,11 @@ vtkMeshSegFeaturePoints::vtkMeshSegFeaturePoints()
 }
 
 //------------------------------------------------------------------------------
-int vtkMeshSegFeaturePoints::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMeshSegFeaturePoints::ExecuteMesh(
+  vtkPolyData* input, vtkDataSet* vtkNotUsed(points), vtkPolyData* output, vtkPolyData*)
 {
-  int status = 1;
-  if (vtkMeshSegInternal::RunOnGatheredMesh(this, request, inputVector, outputVector, status))
-  {
-    return status; // a distributed mesh, computed whole on rank 0
-  }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  meshseg::Points V;
-  meshseg::Triangles F;
-  std::string error;
-  switch (vtkMeshSegInternal::PrepareInput(this, input, output, V, F, error))
-  {
-    case vtkMeshSegInternal::InputStatus::Empty:
-      return 1;
-    case vtkMeshSegInternal::InputStatus::Error:
-      vtkErrorMacro("Cannot compute feature points: " << error);
-      return 0;
-    case vtkMeshSegInternal::InputStatus::Ready:
-      break;
-  }
+  const meshseg::Points& V = this->PreparedMesh().V;
+  const meshseg::Triangles& F = this->PreparedMesh().F;
 
   meshseg::FeaturePointOptions options;
   options.Mode = this->Mode == ALL ? meshseg::AverageGeodesicMode::All : meshseg::AverageGeodesicMode::Sampled;
@@ -116,4 +98,10 @@ void vtkMeshSegFeaturePoints::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   const char* methods[] = { "Exact", "Heat", "Dijkstra" };
   os << indent << "GeodesicMethod: " << methods[this->GeodesicMethod] << "\n";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMeshSegFeaturePoints::GetActionDescription() const
+{
+  return "compute feature points";
 }

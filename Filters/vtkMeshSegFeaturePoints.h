@@ -28,13 +28,13 @@
 #define vtkMeshSegFeaturePoints_h
 
 #include "MeshSegFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSegMeshAlgorithm.h"
 
-class MESHSEGFILTERS_EXPORT vtkMeshSegFeaturePoints : public vtkPolyDataAlgorithm
+class MESHSEGFILTERS_EXPORT vtkMeshSegFeaturePoints : public vtkMeshSegMeshAlgorithm
 {
 public:
   static vtkMeshSegFeaturePoints* New();
-  vtkTypeMacro(vtkMeshSegFeaturePoints, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMeshSegFeaturePoints, vtkMeshSegMeshAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Modes
@@ -92,7 +92,9 @@ protected:
   vtkMeshSegFeaturePoints();
   ~vtkMeshSegFeaturePoints() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int ExecuteMesh(vtkPolyData* mesh, vtkDataSet* points, vtkPolyData* output,
+    vtkPolyData* secondOutput) override;
+  const char* GetActionDescription() const override;
 
   int Mode = SAMPLED;
   int NumberOfSamples;

@@ -58,41 +58,23 @@ int vtkMeshSegGeodesicDistance::FillInputPortInformation(int port, vtkInformatio
 }
 
 //------------------------------------------------------------------------------
-int vtkMeshSegGeodesicDistance::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMeshSegGeodesicDistance::ExecuteMesh(
+  vtkPolyData* input, vtkDataSet* picked, vtkPolyData* output, vtkPolyData*)
 {
-  int status = 1;
-  if (vtkMeshSegInternal::RunOnGatheredMesh(this, request, inputVector, outputVector, status))
-  {
-    return status; // a distributed mesh, computed whole on rank 0
-  }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkDataSet* picked = vtkDataSet::GetData(inputVector[1]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  meshseg::Points V;
-  meshseg::Triangles F;
-  std::string error;
-  switch (vtkMeshSegInternal::PrepareInput(this, input, output, V, F, error))
-  {
-    case vtkMeshSegInternal::InputStatus::Empty:
-      return 1;
-    case vtkMeshSegInternal::InputStatus::Error:
-      vtkErrorMacro("Cannot compute geodesic distance: " << error);
-      return 0;
-    case vtkMeshSegInternal::InputStatus::Ready:
-      break;
-  }
+  const meshseg::Points& V = this->PreparedMesh().V;
+  const meshseg::Triangles& F = this->PreparedMesh().F;
 
   std::vector<meshseg::Index> sources;
   for (vtkIdType id : this->SourceIds)
   {
-    if (id < 0 || id >= input->GetNumberOfPoints())
+    const vtkIdType meshId = this->PreparedMesh().ToMeshPoint(id);
+    if (meshId < 0)
     {
       vtkErrorMacro("Source point id " << id << " is out of range [0, "
-                                       << input->GetNumberOfPoints() << ").");
+                                       << this->PreparedMesh().NumberOfInputPoints << ").");
       return 0;
     }
-    sources.push_back(static_cast<meshseg::Index>(id));
+    sources.push_back(static_cast<meshseg::Index>(meshId));
   }
   std::vector<meshseg::Index> pickedIds;
   vtkMeshSegInternal::NearestVertices(input, picked, pickedIds);
@@ -169,4 +151,10 @@ void vtkMeshSegGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeNearestSource: " << (this->ComputeNearestSource ? "On" : "Off") << "\n";
   os << indent << "DistanceArrayName: " << (this->DistanceArrayName ? this->DistanceArrayName : "(none)")
      << "\n";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMeshSegGeodesicDistance::GetActionDescription() const
+{
+  return "compute geodesic distance";
 }

@@ -35,15 +35,15 @@
 #define vtkMeshSegGeodesicDistance_h
 
 #include "MeshSegFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSegMeshAlgorithm.h"
 
 #include <vector> // for std::vector
 
-class MESHSEGFILTERS_EXPORT vtkMeshSegGeodesicDistance : public vtkPolyDataAlgorithm
+class MESHSEGFILTERS_EXPORT vtkMeshSegGeodesicDistance : public vtkMeshSegMeshAlgorithm
 {
 public:
   static vtkMeshSegGeodesicDistance* New();
-  vtkTypeMacro(vtkMeshSegGeodesicDistance, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMeshSegGeodesicDistance, vtkMeshSegMeshAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Methods
@@ -112,7 +112,9 @@ protected:
   ~vtkMeshSegGeodesicDistance() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int ExecuteMesh(vtkPolyData* mesh, vtkDataSet* points, vtkPolyData* output,
+    vtkPolyData* secondOutput) override;
+  const char* GetActionDescription() const override;
 
   int Method = EXACT;
   std::vector<vtkIdType> SourceIds;

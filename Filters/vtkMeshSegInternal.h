@@ -28,6 +28,34 @@ namespace meshseg
 struct FeaturePointResult;
 }
 
+/**
+ * The mesh a vtkMeshSegMeshAlgorithm computes on (the clean triangle mesh
+ * given to ExecuteMesh) and the maps between its points and the input's.
+ */
+struct vtkMeshSegPreparedMesh
+{
+  meshseg::Points V;    ///< the mesh's points
+  meshseg::Triangles F; ///< the mesh's triangles (cell i of the mesh)
+  vtkIdType NumberOfInputPoints = 0;
+  std::vector<meshseg::Index> PointToMesh; ///< input point -> mesh point; empty: identity
+  std::vector<meshseg::Index> MeshToPoint; ///< mesh point -> input point; empty: identity
+
+  /// The mesh point of input point `id`, or -1 when `id` is out of range.
+  vtkIdType ToMeshPoint(vtkIdType id) const
+  {
+    if (id < 0 || id >= this->NumberOfInputPoints)
+    {
+      return -1;
+    }
+    return this->PointToMesh.empty() ? id : this->PointToMesh[static_cast<std::size_t>(id)];
+  }
+  /// The input point that mesh point `id` is (the first of merged ones).
+  vtkIdType ToInputPoint(vtkIdType id) const
+  {
+    return this->MeshToPoint.empty() ? id : this->MeshToPoint[static_cast<std::size_t>(id)];
+  }
+};
+
 namespace vtkMeshSegInternal
 {
 /**

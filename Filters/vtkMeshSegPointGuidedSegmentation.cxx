@@ -178,59 +178,16 @@ int vtkMeshSegPointGuidedSegmentation::FillInputPortInformation(int port, vtkInf
 }
 
 //------------------------------------------------------------------------------
-int vtkMeshSegPointGuidedSegmentation::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
+  vtkPolyData* input, vtkDataSet* picked, vtkPolyData* output, vtkPolyData* seedsOutput)
 {
-  int status = 1;
-  if (vtkMeshSegInternal::RunOnGatheredMesh(this, request, inputVector, outputVector, status))
-  {
-    return status; // a distributed mesh, computed whole on rank 0
-  }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkDataSet* picked = vtkDataSet::GetData(inputVector[1]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* seedsOutput = vtkPolyData::GetData(outputVector, 1);
-  output->Initialize();
-  seedsOutput->Initialize();
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    vtkWarningMacro("Empty input: nothing to segment.");
-    if (input)
-    {
-      output->ShallowCopy(input);
-    }
-    return 1;
-  }
   const auto start = std::chrono::steady_clock::now();
-
-  // The steps need triangles: triangulate once when needed, keeping the map
-  // from triangles to the input's cells for the labels at the end.
-  const bool triangles = vtkMeshSegInternal::IsTriangleMesh(input);
-  meshseg::Points V;
-  meshseg::Triangles F;
-  std::vector<vtkIdType> triangleCell;
-  vtkNew<vtkPolyData> work;
-  if (triangles)
-  {
-    work->ShallowCopy(input);
-  }
-  else
-  {
-    std::string error;
-    if (!vtkMeshSegInternal::ToCoreMeshTriangulating(input, V, F, triangleCell, error))
-    {
-      vtkErrorMacro("Cannot segment: " << error);
-      return 0;
-    }
-    vtkNew<vtkCellArray> polys;
-    for (Eigen::Index t = 0; t < F.rows(); ++t)
-    {
-      const vtkIdType ids[3] = { F(t, 0), F(t, 1), F(t, 2) };
-      polys->InsertNextCell(3, ids);
-    }
-    work->SetPoints(input->GetPoints());
-    work->SetPolys(polys);
-  }
+  // `input` is clean already: the steps need not clean it again.
+  vtkPolyData* work = input;
+  auto noCleaning = [](vtkMeshSegMeshAlgorithm* step) {
+    step->MergeDuplicatePointsOff();
+    step->RemoveDegenerateFacesOff();
+  };
 
   vtkNew<vtkMeshSegCurvatures> curvatures;
   curvatures->SetInputData(work);
@@ -249,7 +206,14 @@ int vtkMeshSegPointGuidedSegmentation::RequestData(
   seeds->SetCentreRule(this->CentreRule);
   for (vtkIdType id : this->SeedIds)
   {
-    seeds->AddSeedId(id);
+    const vtkIdType meshId = this->PreparedMesh().ToMeshPoint(id);
+    if (meshId < 0)
+    {
+      vtkErrorMacro("Seed point id " << id << " is out of range [0, "
+                                     << this->PreparedMesh().NumberOfInputPoints << ").");
+      return 0;
+    }
+    seeds->AddSeedId(meshId);
   }
   if (picked)
   {
@@ -261,6 +225,12 @@ int vtkMeshSegPointGuidedSegmentation::RequestData(
     userSeeds ? curvatures->GetOutputPort() : features->GetOutputPort());
   vtkNew<vtkMeshSegSegmentation> segmentation;
   segmentation->SetInputConnection(seeds->GetOutputPort(0));
+  for (vtkMeshSegMeshAlgorithm* step :
+    { static_cast<vtkMeshSegMeshAlgorithm*>(curvatures), static_cast<vtkMeshSegMeshAlgorithm*>(features),
+      static_cast<vtkMeshSegMeshAlgorithm*>(seeds), static_cast<vtkMeshSegMeshAlgorithm*>(segmentation) })
+  {
+    noCleaning(step);
+  }
   segmentation->SetPathMode(this->PathMode);
   segmentation->SetLengthTerm(this->LengthTerm);
   segmentation->SetConvexityTest(this->ConvexityTest);
@@ -304,47 +274,7 @@ int vtkMeshSegPointGuidedSegmentation::RequestData(
     }
   }
 
-  vtkPolyData* result = segmentation->GetOutput();
-  if (triangles)
-  {
-    output->ShallowCopy(result);
-  }
-  else
-  {
-    // Same points, the input's cells: carry the point arrays over and give
-    // each input cell the label covering most of its area.
-    output->ShallowCopy(input);
-    for (int a = 0; a < result->GetPointData()->GetNumberOfArrays(); ++a)
-    {
-      vtkAbstractArray* array = result->GetPointData()->GetAbstractArray(a);
-      if (array && array->GetName() && !input->GetPointData()->HasArray(array->GetName()))
-      {
-        output->GetPointData()->AddArray(array);
-      }
-    }
-    for (const char* name : { "NumberOfSegments", "SeedPointIds", "SeedRoles" })
-    {
-      if (vtkAbstractArray* array = result->GetFieldData()->GetAbstractArray(name))
-      {
-        output->GetFieldData()->AddArray(array);
-      }
-    }
-    auto* faceArray = vtkIntArray::SafeDownCast(result->GetCellData()->GetArray("SegmentId"));
-    std::vector<meshseg::Index> faceLabels(static_cast<std::size_t>(F.rows()));
-    for (vtkIdType t = 0; t < F.rows(); ++t)
-    {
-      faceLabels[static_cast<std::size_t>(t)] = faceArray->GetValue(t);
-    }
-    std::vector<int> cells;
-    vtkMeshSegInternal::CellLabels(input, V, F, triangleCell, faceLabels, cells);
-    vtkNew<vtkIntArray> cellLabels;
-    cellLabels->SetName("SegmentId");
-    cellLabels->SetNumberOfTuples(static_cast<vtkIdType>(cells.size()));
-    std::copy(cells.begin(), cells.end(), cellLabels->GetPointer(0));
-    output->GetCellData()->AddArray(cellLabels);
-    output->GetCellData()->SetActiveScalars("SegmentId");
-    output->GetPointData()->SetActiveScalars(nullptr); // colour by the cell labels
-  }
+  output->ShallowCopy(segmentation->GetOutput());
   seedsOutput->ShallowCopy(seeds->GetOutput(1));
 
   vtkNew<vtkDoubleArray> seconds;
@@ -392,4 +322,10 @@ void vtkMeshSegPointGuidedSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConcaveCreaseFactor: " << this->ConcaveCreaseFactor << "\n";
   os << indent << "MergeConcavityThreshold: " << this->MergeConcavityThreshold << "\n";
   os << indent << "MergeNeckRatio: " << this->MergeNeckRatio << "\n";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMeshSegPointGuidedSegmentation::GetActionDescription() const
+{
+  return "segment";
 }

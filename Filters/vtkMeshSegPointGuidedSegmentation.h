@@ -33,15 +33,15 @@
 #define vtkMeshSegPointGuidedSegmentation_h
 
 #include "MeshSegFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSegMeshAlgorithm.h"
 
 #include <vector> // for std::vector
 
-class MESHSEGFILTERS_EXPORT vtkMeshSegPointGuidedSegmentation : public vtkPolyDataAlgorithm
+class MESHSEGFILTERS_EXPORT vtkMeshSegPointGuidedSegmentation : public vtkMeshSegMeshAlgorithm
 {
 public:
   static vtkMeshSegPointGuidedSegmentation* New();
-  vtkTypeMacro(vtkMeshSegPointGuidedSegmentation, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMeshSegPointGuidedSegmentation, vtkMeshSegMeshAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -121,7 +121,9 @@ protected:
   ~vtkMeshSegPointGuidedSegmentation() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int ExecuteMesh(vtkPolyData* mesh, vtkDataSet* points, vtkPolyData* output,
+    vtkPolyData* secondOutput) override;
+  const char* GetActionDescription() const override;
 
   int NumberOfRings;
   bool FitLinearTerms;

@@ -93,32 +93,11 @@ int vtkMeshSegSeedSelection::FillInputPortInformation(int port, vtkInformation* 
 }
 
 //------------------------------------------------------------------------------
-int vtkMeshSegSeedSelection::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMeshSegSeedSelection::ExecuteMesh(
+  vtkPolyData* input, vtkDataSet* picked, vtkPolyData* output, vtkPolyData* seedsOutput)
 {
-  int status = 1;
-  if (vtkMeshSegInternal::RunOnGatheredMesh(this, request, inputVector, outputVector, status))
-  {
-    return status; // a distributed mesh, computed whole on rank 0
-  }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkDataSet* picked = vtkDataSet::GetData(inputVector[1]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* seedsOutput = vtkPolyData::GetData(outputVector, 1);
-  seedsOutput->Initialize();
-  meshseg::Points V;
-  meshseg::Triangles F;
-  std::string error;
-  switch (vtkMeshSegInternal::PrepareInput(this, input, output, V, F, error))
-  {
-    case vtkMeshSegInternal::InputStatus::Empty:
-      return 1;
-    case vtkMeshSegInternal::InputStatus::Error:
-      vtkErrorMacro("Cannot select seeds: " << error);
-      return 0;
-    case vtkMeshSegInternal::InputStatus::Ready:
-      break;
-  }
+  const meshseg::Points& V = this->PreparedMesh().V;
+  const meshseg::Triangles& F = this->PreparedMesh().F;
   const vtkIdType n = input->GetNumberOfPoints();
 
   // User seeds skip the automatic selection.
@@ -126,14 +105,16 @@ int vtkMeshSegSeedSelection::RequestData(
   std::unordered_set<meshseg::Index> seen;
   for (vtkIdType id : this->SeedIds)
   {
-    if (id < 0 || id >= n)
+    const vtkIdType meshId = this->PreparedMesh().ToMeshPoint(id);
+    if (meshId < 0)
     {
-      vtkErrorMacro("Seed point id " << id << " is out of range [0, " << n << ").");
+      vtkErrorMacro("Seed point id " << id << " is out of range [0, "
+                                     << this->PreparedMesh().NumberOfInputPoints << ").");
       return 0;
     }
-    if (seen.insert(static_cast<meshseg::Index>(id)).second)
+    if (seen.insert(static_cast<meshseg::Index>(meshId)).second)
     {
-      result.Seeds.push_back(static_cast<meshseg::Index>(id));
+      result.Seeds.push_back(static_cast<meshseg::Index>(meshId));
     }
   }
   std::vector<meshseg::Index> pickedIds;
@@ -277,4 +258,10 @@ void vtkMeshSegSeedSelection::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << id;
   }
   os << "\n";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMeshSegSeedSelection::GetActionDescription() const
+{
+  return "select seeds";
 }

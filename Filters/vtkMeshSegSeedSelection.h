@@ -37,15 +37,15 @@
 #define vtkMeshSegSeedSelection_h
 
 #include "MeshSegFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSegMeshAlgorithm.h"
 
 #include <vector> // for std::vector
 
-class MESHSEGFILTERS_EXPORT vtkMeshSegSeedSelection : public vtkPolyDataAlgorithm
+class MESHSEGFILTERS_EXPORT vtkMeshSegSeedSelection : public vtkMeshSegMeshAlgorithm
 {
 public:
   static vtkMeshSegSeedSelection* New();
-  vtkTypeMacro(vtkMeshSegSeedSelection, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMeshSegSeedSelection, vtkMeshSegMeshAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -121,7 +121,9 @@ protected:
   ~vtkMeshSegSeedSelection() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int ExecuteMesh(vtkPolyData* mesh, vtkDataSet* points, vtkPolyData* output,
+    vtkPolyData* secondOutput) override;
+  const char* GetActionDescription() const override;
 
   int MaximumNumberOfSeeds;
   double Radius;

@@ -20,6 +20,7 @@
 #include "meshseg/Topology.h"
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -81,41 +82,19 @@ void vtkMeshSegSegmentation::SetToPaperLiteral()
 }
 
 //------------------------------------------------------------------------------
-int vtkMeshSegSegmentation::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkMeshSegSegmentation::ExecuteMesh(
+  vtkPolyData* input, vtkDataSet* vtkNotUsed(points), vtkPolyData* output, vtkPolyData*)
 {
-  int status = 1;
-  if (vtkMeshSegInternal::RunOnGatheredMesh(this, request, inputVector, outputVector, status))
-  {
-    return status; // a distributed mesh, computed whole on rank 0
-  }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  output->Initialize();
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    vtkWarningMacro("Empty input: nothing to segment.");
-    if (input)
-    {
-      output->ShallowCopy(input);
-    }
-    return 1;
-  }
   vtkDataArray* seedArray = input->GetPointData()->GetArray("SeedId");
   if (!seedArray || seedArray->GetNumberOfComponents() != 1)
   {
     vtkErrorMacro("The input has no point array SeedId: apply Seed Selection (vtkMeshSegSeedSelection) first.");
     return 0;
   }
-  meshseg::Points V;
-  meshseg::Triangles F;
-  std::vector<vtkIdType> triangleCell;
-  std::string error;
-  if (!vtkMeshSegInternal::ToCoreMeshTriangulating(input, V, F, triangleCell, error))
-  {
-    vtkErrorMacro("Cannot segment: " << error);
-    return 0;
-  }
+  const meshseg::Points& V = this->PreparedMesh().V;
+  const meshseg::Triangles& F = this->PreparedMesh().F;
+  std::vector<vtkIdType> triangleCell(static_cast<std::size_t>(F.rows()));
+  std::iota(triangleCell.begin(), triangleCell.end(), vtkIdType(0));
   // Seeds in SeedId order.
   std::vector<std::pair<double, meshseg::Index>> order;
   for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
@@ -216,4 +195,10 @@ void vtkMeshSegSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConcaveCreaseFactor: " << this->ConcaveCreaseFactor << "\n";
   os << indent << "MergeConcavityThreshold: " << this->MergeConcavityThreshold << "\n";
   os << indent << "MergeNeckRatio: " << this->MergeNeckRatio << "\n";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMeshSegSegmentation::GetActionDescription() const
+{
+  return "segment";
 }

@@ -41,13 +41,13 @@
 #define vtkMeshSegSegmentation_h
 
 #include "MeshSegFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSegMeshAlgorithm.h"
 
-class MESHSEGFILTERS_EXPORT vtkMeshSegSegmentation : public vtkPolyDataAlgorithm
+class MESHSEGFILTERS_EXPORT vtkMeshSegSegmentation : public vtkMeshSegMeshAlgorithm
 {
 public:
   static vtkMeshSegSegmentation* New();
-  vtkTypeMacro(vtkMeshSegSegmentation, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMeshSegSegmentation, vtkMeshSegMeshAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum PathModes
@@ -135,7 +135,9 @@ protected:
   vtkMeshSegSegmentation();
   ~vtkMeshSegSegmentation() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int ExecuteMesh(vtkPolyData* mesh, vtkDataSet* points, vtkPolyData* output,
+    vtkPolyData* secondOutput) override;
+  const char* GetActionDescription() const override;
 
   int PathMode;
   int LengthTerm;

@@ -7,6 +7,7 @@ if (NOT TARGET Eigen3::Eigen)
 endif ()
 
 set(meshseg_core_sources
+  Clean.cxx
   Curvature.cxx
   DijkstraGeodesic.cxx
   ExactGeodesic.cxx

@@ -383,6 +383,24 @@ inline Mesh Capsule(double radius = 0.5, double length = 2.0, int nTheta = 32, i
 }
 
 /// Disjoint union of two meshes (b's indices shifted after a's vertices).
+/// A triangle soup of m: every face gets its own copies of its vertices
+/// (as STL files store meshes).
+inline Mesh Soup(const Mesh& m)
+{
+  Mesh s;
+  s.V.resize(3 * m.F.rows(), 3);
+  s.F.resize(m.F.rows(), 3);
+  for (Index f = 0; f < m.F.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      s.V.row(3 * f + k) = m.V.row(m.F(f, k));
+      s.F(f, k) = 3 * f + k;
+    }
+  }
+  return s;
+}
+
 inline Mesh Concatenate(const Mesh& a, const Mesh& b)
 {
   Mesh m;

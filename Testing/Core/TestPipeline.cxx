@@ -7,6 +7,7 @@
 // The shapes are unions of signed distance functions meshed by marching
 // tetrahedra (the same construction as in TestSegmentation.cxx, kept short
 // here); ground truth = the primitive of smallest distance at a face centroid.
+#include "meshseg/Clean.h"
 #include "meshseg/Pipeline.h"
 #include "meshseg/SegmentationMetrics.h"
 
@@ -295,4 +296,39 @@ TEST(Pipeline, PSBMeshSmoke)
   const PipelineResult r = RunPipeline(m.V, m.F);
   ExpectContiguous(r, static_cast<Index>(m.V.rows()), static_cast<Index>(m.F.rows()));
   EXPECT_GE(r.Segmentation.NumberOfSegments, 2);
+}
+
+TEST(Pipeline, SoupSegmentsLikeTheWeldedMesh)
+{
+  // Cleaned first (as the filters do by default), a triangle soup becomes
+  // the mesh it was made from, with its vertices numbered in another order.
+  const Shape s = Dumbbell(0.1);
+  const Mesh soup = Soup(s.M);
+  const CleanMeshResult clean = CleanMesh(soup.V, soup.F);
+  ASSERT_EQ(clean.V.rows(), s.M.V.rows());
+  ASSERT_EQ(clean.F.rows(), s.M.F.rows());
+  std::vector<Index> original(static_cast<std::size_t>(clean.V.rows())); // clean -> mesh vertex
+  for (Index c = 0; c < clean.V.rows(); ++c)
+  {
+    const Index p = clean.CleanToPoint[static_cast<std::size_t>(c)];
+    original[static_cast<std::size_t>(c)] = s.M.F(p / 3, p % 3);
+    ASSERT_EQ(clean.V.row(c), s.M.V.row(original[static_cast<std::size_t>(c)]));
+  }
+  for (Index f = 0; f < clean.F.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ASSERT_EQ(original[static_cast<std::size_t>(clean.F(f, k))], s.M.F(f, k));
+    }
+  }
+  // So the segmentations agree up to what a renumbering changes (sums in
+  // another order, ties broken by other ids): a few faces on boundaries.
+  const PipelineResult a = RunPipeline(s.M.V, s.M.F);
+  const PipelineResult b = RunPipeline(clean.V, clean.F);
+  EXPECT_GT(a.Segmentation.NumberOfSegments, 1);
+  EXPECT_EQ(a.Segmentation.NumberOfSegments, b.Segmentation.NumberOfSegments);
+  const double difference = RandError(s.M, a.Segmentation.FaceLabels,
+    std::vector<int>(b.Segmentation.FaceLabels.begin(), b.Segmentation.FaceLabels.end()));
+  std::cout << "soup vs mesh: 1 - RI " << difference << "\n";
+  EXPECT_LT(difference, 0.01);
 }

@@ -179,8 +179,31 @@ void TestGeodesic()
   vtkNew<vtkMeshSegGeodesicDistance> onQuads;
   onQuads->SetInputConnection(quads->GetOutputPort());
   onQuads->AddSourceId(0);
-  CHECK(RunExpectingError(onQuads), "non-triangle input is an error");
-  CHECK(onQuads->GetOutput()->GetNumberOfPoints() == 0, "non-triangle input: empty output");
+  onQuads->TriangulatePolygonsOff();
+  CHECK(RunExpectingError(onQuads), "quads with TriangulatePolygons off are an error");
+  CHECK(onQuads->GetOutput()->GetNumberOfPoints() == 0, "quads, no triangulation: empty output");
+  onQuads->TriangulatePolygonsOn(); // the default: triangulated, results per input point
+  onQuads->SetMethod(0);
+  CHECK(!RunExpectingError(onQuads), "quads are triangulated by default");
+  {
+    vtkPolyData* out = onQuads->GetOutput();
+    vtkDataArray* d = out->GetPointData()->GetArray("GeodesicDistance");
+    CHECK(d && d->GetNumberOfTuples() == quads->GetOutput()->GetNumberOfPoints(),
+      "quads: a distance per input point");
+    CHECK(out->GetNumberOfCells() == quads->GetOutput()->GetNumberOfCells() &&
+        out->GetPolys()->GetMaxCellSize() == 4,
+      "quads: the input's cells are passed through");
+    double worst = 0.0;
+    double p0[3];
+    out->GetPoint(0, p0);
+    for (vtkIdType i = 0; d && i < out->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      out->GetPoint(i, p);
+      worst = std::max(worst, std::abs(d->GetTuple1(i) - std::sqrt(vtkMath::Distance2BetweenPoints(p, p0))));
+    }
+    CHECK(worst < 1e-9, "quads: exact geodesics on a plane are Euclidean distances");
+  }
   vtkNew<vtkPolyData> withNaN;
   withNaN->DeepCopy(sphere);
   withNaN->GetPoints()->SetPoint(5, std::nan(""), 0.0, 0.0);
@@ -257,8 +280,22 @@ void TestCurvatures()
   vtkNew<vtkPlaneSource> quads;
   vtkNew<vtkMeshSegCurvatures> onQuads;
   onQuads->SetInputConnection(quads->GetOutputPort());
-  CHECK(RunExpectingError(onQuads), "non-triangle input is an error");
-  CHECK(onQuads->GetOutput()->GetNumberOfPoints() == 0, "non-triangle input: empty output");
+  onQuads->TriangulatePolygonsOff();
+  CHECK(RunExpectingError(onQuads), "quads with TriangulatePolygons off are an error");
+  CHECK(onQuads->GetOutput()->GetNumberOfPoints() == 0, "quads, no triangulation: empty output");
+  onQuads->TriangulatePolygonsOn();
+  CHECK(!RunExpectingError(onQuads), "quads are triangulated by default");
+  {
+    vtkDataArray* h = onQuads->GetOutput()->GetPointData()->GetArray("MeanCurvature");
+    CHECK(h && h->GetNumberOfTuples() == onQuads->GetOutput()->GetNumberOfPoints(),
+      "quads: a curvature per input point");
+    double worst = 0.0;
+    for (vtkIdType i = 0; h && i < h->GetNumberOfTuples(); ++i)
+    {
+      worst = std::max(worst, std::abs(h->GetTuple1(i)));
+    }
+    CHECK(worst < 1e-9, "quads: a plane has zero mean curvature");
+  }
   vtkNew<vtkPolyData> empty;
   vtkNew<vtkMeshSegCurvatures> onEmpty;
   onEmpty->SetInputData(empty);

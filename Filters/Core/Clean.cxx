@@ -1,0 +1,256 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "meshseg/Clean.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace meshseg
+{
+
+std::string CleanMeshResult::Summary() const
+{
+  if (!this->Changed())
+  {
+    return std::string();
+  }
+  std::ostringstream os;
+  const char* sep = "";
+  if (this->MergedPoints > 0)
+  {
+    os << "merged " << this->MergedPoints << " duplicated point" << (this->MergedPoints > 1 ? "s" : "");
+    sep = ", ";
+  }
+  if (this->RemovedFaces() > 0)
+  {
+    os << sep << "removed " << this->RemovedFaces() << " degenerate face"
+       << (this->RemovedFaces() > 1 ? "s" : "") << " (";
+    const char* inner = "";
+    if (this->RepeatedVertexFaces > 0)
+    {
+      os << this->RepeatedVertexFaces << " using a vertex twice";
+      inner = ", ";
+    }
+    if (this->ZeroAreaFaces > 0)
+    {
+      os << inner << this->ZeroAreaFaces << " of zero area";
+      inner = ", ";
+    }
+    if (this->DuplicateFaces > 0)
+    {
+      os << inner << this->DuplicateFaces << " repeating another face";
+    }
+    os << ")";
+  }
+  return os.str();
+}
+
+CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOptions& options)
+{
+  const Index nv = static_cast<Index>(V.rows());
+  const Index nf = static_cast<Index>(F.rows());
+  for (Index i = 0; i < nv; ++i)
+  {
+    if (!std::isfinite(V(i, 0)) || !std::isfinite(V(i, 1)) || !std::isfinite(V(i, 2)))
+    {
+      std::ostringstream os;
+      os << "point " << i << " has a NaN or infinite coordinate (" << V(i, 0) << ", " << V(i, 1)
+         << ", " << V(i, 2) << ")";
+      throw Error(os.str());
+    }
+  }
+  for (Index f = 0; f < nf; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (F(f, k) < 0 || F(f, k) >= nv)
+      {
+        std::ostringstream os;
+        os << "face " << f << " uses point " << F(f, k) << ", outside [0, " << nv << ")";
+        throw Error(os.str());
+      }
+    }
+  }
+
+  CleanMeshResult r;
+  // Points: sort by coordinates (then id) and merge runs of equal ones into
+  // the smallest id. Sorting rather than hashing keeps it deterministic.
+  r.PointToClean.assign(static_cast<std::size_t>(nv), -1);
+  std::vector<Index> representative(static_cast<std::size_t>(nv));
+  std::iota(representative.begin(), representative.end(), 0);
+  if (options.MergeDuplicatePoints && nv > 1)
+  {
+    // +0.0 turns -0 into +0, so both compare (and sort) as the same value.
+    auto key = [&V](Index i) {
+      return std::array<double, 3>{ V(i, 0) + 0.0, V(i, 1) + 0.0, V(i, 2) + 0.0 };
+    };
+    std::vector<Index> order(static_cast<std::size_t>(nv));
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&key](Index a, Index b) {
+      const auto ka = key(a);
+      const auto kb = key(b);
+      return ka != kb ? ka < kb : a < b;
+    });
+    for (std::size_t s = 1; s < order.size(); ++s)
+    {
+      if (key(order[s]) == key(order[s - 1]))
+      {
+        representative[static_cast<std::size_t>(order[s])] =
+          representative[static_cast<std::size_t>(order[s - 1])];
+      }
+    }
+  }
+  for (Index i = 0; i < nv; ++i)
+  {
+    const Index rep = representative[static_cast<std::size_t>(i)];
+    if (rep == i)
+    {
+      r.PointToClean[static_cast<std::size_t>(i)] = static_cast<Index>(r.CleanToPoint.size());
+      r.CleanToPoint.push_back(i);
+    }
+    else
+    {
+      r.PointToClean[static_cast<std::size_t>(i)] = r.PointToClean[static_cast<std::size_t>(rep)];
+      ++r.MergedPoints;
+    }
+  }
+  const Index ncv = static_cast<Index>(r.CleanToPoint.size());
+  r.V.resize(ncv, 3);
+  for (Index c = 0; c < ncv; ++c)
+  {
+    r.V.row(c) = V.row(r.CleanToPoint[static_cast<std::size_t>(c)]);
+  }
+
+  // Faces in clean vertex ids; first the faces that cannot be triangles.
+  r.Fates.assign(static_cast<std::size_t>(nf), FaceFate::Kept);
+  std::vector<std::array<Index, 3>> faces(static_cast<std::size_t>(nf));
+  for (Index f = 0; f < nf; ++f)
+  {
+    auto& t = faces[static_cast<std::size_t>(f)];
+    for (int k = 0; k < 3; ++k)
+    {
+      t[k] = r.PointToClean[static_cast<std::size_t>(F(f, k))];
+    }
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+    {
+      if (!options.RemoveDegenerateFaces)
+      {
+        std::ostringstream os;
+        os << "face " << f << " uses a point twice (" << F(f, 0) << ", " << F(f, 1) << ", "
+           << F(f, 2) << (r.MergedPoints > 0 ? ", after merging duplicated points" : "")
+           << "); turn on the removal of degenerate faces";
+        throw Error(os.str());
+      }
+      r.Fates[static_cast<std::size_t>(f)] = FaceFate::RepeatedVertex;
+      ++r.RepeatedVertexFaces;
+      continue;
+    }
+    if (options.RemoveDegenerateFaces)
+    {
+      const Eigen::Vector3d a = r.V.row(t[0]).transpose();
+      const Eigen::Vector3d b = r.V.row(t[1]).transpose();
+      const Eigen::Vector3d c = r.V.row(t[2]).transpose();
+      const double longest =
+        std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
+      if ((b - a).cross(c - a).norm() <= options.DegenerateAreaTolerance * longest)
+      {
+        r.Fates[static_cast<std::size_t>(f)] = FaceFate::ZeroArea;
+        ++r.ZeroAreaFaces;
+      }
+    }
+  }
+
+  // Repeated faces: the same three vertices as an earlier face that is kept.
+  std::vector<Index> repeats(static_cast<std::size_t>(nf), -1);
+  if (options.RemoveDegenerateFaces)
+  {
+    std::vector<Index> order;
+    order.reserve(static_cast<std::size_t>(nf));
+    std::vector<std::array<Index, 3>> sorted(static_cast<std::size_t>(nf));
+    for (Index f = 0; f < nf; ++f)
+    {
+      if (r.Fates[static_cast<std::size_t>(f)] == FaceFate::Kept)
+      {
+        sorted[static_cast<std::size_t>(f)] = faces[static_cast<std::size_t>(f)];
+        std::sort(sorted[static_cast<std::size_t>(f)].begin(), sorted[static_cast<std::size_t>(f)].end());
+        order.push_back(f);
+      }
+    }
+    std::sort(order.begin(), order.end(), [&sorted](Index a, Index b) {
+      const auto& ka = sorted[static_cast<std::size_t>(a)];
+      const auto& kb = sorted[static_cast<std::size_t>(b)];
+      return ka != kb ? ka < kb : a < b;
+    });
+    for (std::size_t s = 1; s < order.size(); ++s)
+    {
+      const Index f = order[s];
+      const Index previous = order[s - 1];
+      if (sorted[static_cast<std::size_t>(f)] == sorted[static_cast<std::size_t>(previous)])
+      {
+        const Index first = repeats[static_cast<std::size_t>(previous)] >= 0
+          ? repeats[static_cast<std::size_t>(previous)]
+          : previous;
+        repeats[static_cast<std::size_t>(f)] = first;
+        r.Fates[static_cast<std::size_t>(f)] = FaceFate::Duplicate;
+        ++r.DuplicateFaces;
+      }
+    }
+  }
+
+  r.FaceToClean.assign(static_cast<std::size_t>(nf), -1);
+  for (Index f = 0; f < nf; ++f)
+  {
+    if (r.Fates[static_cast<std::size_t>(f)] == FaceFate::Kept)
+    {
+      r.FaceToClean[static_cast<std::size_t>(f)] = static_cast<Index>(r.CleanToFace.size());
+      r.CleanToFace.push_back(f);
+    }
+  }
+  const Index ncf = static_cast<Index>(r.CleanToFace.size());
+  r.F.resize(ncf, 3);
+  std::vector<Index> firstFace(static_cast<std::size_t>(ncv), -1);
+  for (Index c = 0; c < ncf; ++c)
+  {
+    const auto& t = faces[static_cast<std::size_t>(r.CleanToFace[static_cast<std::size_t>(c)])];
+    for (int k = 0; k < 3; ++k)
+    {
+      r.F(c, k) = t[k];
+      if (firstFace[static_cast<std::size_t>(t[k])] < 0)
+      {
+        firstFace[static_cast<std::size_t>(t[k])] = c;
+      }
+    }
+  }
+  // Removed faces take their results from the face they repeat, else from
+  // a clean face at one of their vertices.
+  for (Index f = 0; f < nf; ++f)
+  {
+    const FaceFate fate = r.Fates[static_cast<std::size_t>(f)];
+    if (fate == FaceFate::Kept)
+    {
+      continue;
+    }
+    if (fate == FaceFate::Duplicate)
+    {
+      r.FaceToClean[static_cast<std::size_t>(f)] =
+        r.FaceToClean[static_cast<std::size_t>(repeats[static_cast<std::size_t>(f)])];
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const Index c = firstFace[static_cast<std::size_t>(faces[static_cast<std::size_t>(f)][k])];
+      if (c >= 0)
+      {
+        r.FaceToClean[static_cast<std::size_t>(f)] = c;
+        break;
+      }
+    }
+  }
+  return r;
+}
+
+} // namespace meshseg
