@@ -63,13 +63,22 @@ bool ReadSegFile(const std::string& path, vtkIdType faces, vtkIntArray* labels, 
 
 bool WriteSegFile(const std::string& path, vtkIntArray* labels, std::string& error)
 {
-  std::ofstream out(path);
-  for (vtkIdType i = 0; out && i < labels->GetNumberOfValues(); ++i)
+  // Written under another name and renamed when complete, so that a failed
+  // write leaves no partial file behind.
+  const std::string partial = path + ".partial";
+  bool ok = false;
   {
-    out << labels->GetValue(i) << "\n";
+    std::ofstream out(partial);
+    for (vtkIdType i = 0; out && i < labels->GetNumberOfValues(); ++i)
+    {
+      out << labels->GetValue(i) << "\n";
+    }
+    out.close();
+    ok = static_cast<bool>(out);
   }
-  if (!out)
+  if (!ok || std::rename(partial.c_str(), path.c_str()) != 0)
   {
+    std::remove(partial.c_str());
     error = "cannot write '" + path + "'";
     return false;
   }

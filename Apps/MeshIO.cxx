@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 
@@ -230,12 +231,17 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& erro
 bool WriteMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
 {
   const std::string ext = Extension(path);
+  // Written under another name and renamed when complete, so that a failed
+  // write leaves no partial file behind.
+  // (The PLY writer adds ".ply" to names without it: keep the extension.)
+  const std::string partial =
+    path.substr(0, path.size() - ext.size()) + "partial." + ext;
   int ok = 0;
   if (ext == "vtp")
   {
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetInputData(mesh);
-    w->SetFileName(path.c_str());
+    w->SetFileName(partial.c_str());
     // Binary (inline, base64) with zlib: the appended mode of ParaView 5.11's
     // VTK 9.2 on Debian 12 writes files that it cannot read back.
     w->SetDataModeToBinary();
@@ -246,7 +252,7 @@ bool WriteMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
   {
     vtkNew<vtkPolyDataWriter> w;
     w->SetInputData(mesh);
-    w->SetFileName(path.c_str());
+    w->SetFileName(partial.c_str());
     w->SetFileTypeToBinary();
     ok = w->Write();
   }
@@ -254,14 +260,14 @@ bool WriteMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
   {
     vtkNew<vtkPLYWriter> w;
     w->SetInputData(mesh);
-    w->SetFileName(path.c_str());
+    w->SetFileName(partial.c_str());
     ok = w->Write();
   }
   else if (ext == "stl")
   {
     vtkNew<vtkSTLWriter> w;
     w->SetInputData(mesh);
-    w->SetFileName(path.c_str());
+    w->SetFileName(partial.c_str());
     ok = w->Write();
   }
   else
@@ -269,8 +275,9 @@ bool WriteMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
     error = "unknown output format '." + ext + "' of '" + path + "' (known: .vtp .vtk .ply .stl)";
     return false;
   }
-  if (!ok)
+  if (!ok || std::rename(partial.c_str(), path.c_str()) != 0)
   {
+    std::remove(partial.c_str());
     error = "cannot write '" + path + "'";
     return false;
   }

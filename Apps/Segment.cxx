@@ -52,7 +52,8 @@ const std::vector<std::string>& SegmentationValuedOptions()
 
 const std::vector<std::string>& SegmentationFlagOptions()
 {
-  static const std::vector<std::string> names = { "--paper", "--agd-all", "--no-centre-rule" };
+  static const std::vector<std::string> names = { "--paper", "--agd-all", "--no-centre-rule",
+    "--no-merge-points", "--keep-degenerate-faces", "--no-triangulate", "--orient-faces" };
   return names;
 }
 
@@ -143,6 +144,11 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
   {
     filter->SetToPaperLiteral();
   }
+  // Input cleaning (vtkMeshSegMeshAlgorithm): on by default.
+  filter->SetMergeDuplicatePoints(!opt.Has("--no-merge-points"));
+  filter->SetRemoveDegenerateFaces(!opt.Has("--keep-degenerate-faces"));
+  filter->SetTriangulatePolygons(!opt.Has("--no-triangulate"));
+  filter->SetOrientFaces(opt.Has("--orient-faces"));
   if (opt.Has("--seeds"))
   {
     if (!ParseIdList(opt.Get("--seeds"), ints))
@@ -249,7 +255,8 @@ int Run(const Args& args, bool segment)
   {
     return Fail(segment ? "usage: meshseg segment INPUT [-o OUT.vtp] [--labels OUT.seg] [--max-seeds N] "
                           "[--radius-factor F | --radius R] [--agd-sources M] [--threads N] [--geodesic exact|heat|dijkstra] "
-                          "[--seeds ID,...] [--paper] [--stats]"
+                          "[--seeds ID,...] [--paper] [--no-merge-points] [--keep-degenerate-faces] "
+                          "[--no-triangulate] [--orient-faces] [--stats]"
                         : "usage: meshseg seeds INPUT [--max-seeds N] [--radius-factor F | --radius R] "
                           "[--agd-sources M] [--geodesic exact|heat|dijkstra] -o OUT.vtp [--stats]");
   }
@@ -296,6 +303,10 @@ int Run(const Args& args, bool segment)
     vtkNew<vtkIntArray> faceLabels;
     if (!FaceLabels(mesh, result, faceLabels) || !WriteSegFile(labels, faceLabels, error))
     {
+      if (!out.empty())
+      {
+        std::remove(out.c_str()); // all outputs or none
+      }
       return Fail(error.empty() ? "cannot write '" + labels + "'" : error);
     }
   }

@@ -21,7 +21,7 @@
  * `MaximumCurvatureDirection` (3 components). `MeanCurvature` becomes the
  * active scalars.
  *
- * The input must be a triangle mesh (run vtkTriangleFilter first otherwise).
+ * The input is cleaned and triangulated first (see vtkMeshSegMeshAlgorithm).
  *
  * @sa vtkCurvatures (which estimates mean and Gaussian curvature from the
  * one-ring) vtkMeshSegGeodesicDistance

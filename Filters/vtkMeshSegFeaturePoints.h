@@ -20,7 +20,8 @@
  * Output: the input (shallow copy, every array passed through) with the point
  * arrays `AverageGeodesicDistance` (double), `NormalizedAverageGeodesicDistance`
  * (double, scaled to [0, 1] per connected component) and `FeaturePoint`
- * (unsigned char, 1 for candidates). The input must be a triangle mesh.
+ * (unsigned char, 1 for candidates). The input is cleaned and triangulated
+ * first (see vtkMeshSegMeshAlgorithm).
  *
  * @sa vtkMeshSegSeedSelection vtkMeshSegGeodesicDistance
  */

@@ -61,6 +61,11 @@ int vtkMeshSegGeodesicDistance::FillInputPortInformation(int port, vtkInformatio
 int vtkMeshSegGeodesicDistance::ExecuteMesh(
   vtkPolyData* input, vtkDataSet* picked, vtkPolyData* output, vtkPolyData*)
 {
+  if (std::isnan(this->MaximumDistance))
+  {
+    vtkErrorMacro("MaximumDistance is NaN: give a distance, or 0 for no limit.");
+    return 0;
+  }
   const meshseg::Points& V = this->PreparedMesh().V;
   const meshseg::Triangles& F = this->PreparedMesh().F;
 

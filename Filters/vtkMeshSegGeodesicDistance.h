@@ -25,7 +25,7 @@
  * MaximumDistance > 0 stops the propagation early: vertices farther than it,
  * and vertices in components without a source, get NaN.
  *
- * The input must be a triangle mesh (run vtkTriangleFilter first otherwise).
+ * The input is cleaned and triangulated first (see vtkMeshSegMeshAlgorithm).
  * Errors (non-triangle input, NaN coordinates, source ids out of range, no
  * source) are reported with vtkErrorMacro and give an empty output.
  *

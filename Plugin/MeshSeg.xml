@@ -37,8 +37,8 @@
         input (for instance picked points from Extract Selection). Methods: Exact
         (window propagation, the improved Chen-Han algorithm), Heat (the heat
         method on an intrinsic Delaunay triangulation; approximate, fast) and
-        Dijkstra (along edges; an upper bound). The input must be a triangle
-        mesh: apply Triangulate first otherwise. Vertices beyond Maximum Distance,
+        Dijkstra (along edges; an upper bound). Polygons are
+        triangulated and the input cleaned first (Input Cleaning). Vertices beyond Maximum Distance,
         and in components without a source, get NaN.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
@@ -49,7 +49,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <Documentation>A triangle mesh (polygons must be triangles).</Documentation>
+        <Documentation>A surface mesh: triangles, or polygons (triangulated first, see Input Cleaning).</Documentation>
       </InputProperty>
       <InputProperty name="SourcePoints" label="Source Points" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -106,6 +106,36 @@
         <Property name="ComputeNearestSource" />
         <Property name="DistanceArrayName" />
       </PropertyGroup>
+      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
+                         command="SetMergeDuplicatePoints" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
+                         command="SetRemoveDegenerateFaces" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
+                         command="SetTriangulatePolygons" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OrientFaces" label="Orient Faces"
+                         command="SetOrientFaces" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Input Cleaning">
+        <Property name="MergeDuplicatePoints" />
+        <Property name="RemoveDegenerateFaces" />
+        <Property name="TriangulatePolygons" />
+        <Property name="OrientFaces" />
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
       </Hints>
@@ -122,8 +152,8 @@
         MeanCurvature, GaussCurvature, AbsoluteCurvature (|kmin| + |kmax|) and
         ShapeIndex (+1 convex cap, -1 concave cup, 0 saddle), and optionally the
         principal directions. A convex bump has positive mean curvature; a sphere
-        of radius r has curvature 1/r. The input must be a triangle mesh: apply
-        Triangulate first otherwise.
+        of radius r has curvature 1/r. Polygons are triangulated and the
+        input cleaned first (Input Cleaning).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -133,7 +163,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <Documentation>A triangle mesh (polygons must be triangles).</Documentation>
+        <Documentation>A surface mesh: triangles, or polygons (triangulated first, see Input Cleaning).</Documentation>
       </InputProperty>
       <IntVectorProperty name="NumberOfRings" label="Number Of Rings"
                          command="SetNumberOfRings" number_of_elements="1" default_values="2">
@@ -159,6 +189,36 @@
       <PropertyGroup label="Output">
         <Property name="ComputePrincipalDirections" />
       </PropertyGroup>
+      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
+                         command="SetMergeDuplicatePoints" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
+                         command="SetRemoveDegenerateFaces" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
+                         command="SetTriangulatePolygons" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OrientFaces" label="Orient Faces"
+                         command="SetOrientFaces" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Input Cleaning">
+        <Property name="MergeDuplicatePoints" />
+        <Property name="RemoveDegenerateFaces" />
+        <Property name="TriangulatePolygons" />
+        <Property name="OrientFaces" />
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
       </Hints>
@@ -176,7 +236,7 @@
         Feature points sit at the tips of protrusions. Sampled mode integrates
         over farthest-point samples weighted by their geodesic Voronoi areas;
         All uses every vertex (exact, quadratic cost). The input must be a
-        triangle mesh: apply Triangulate first otherwise.
+        surface mesh (polygons are triangulated first).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -186,7 +246,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <Documentation>A triangle mesh (polygons must be triangles).</Documentation>
+        <Documentation>A surface mesh: triangles, or polygons (triangulated first, see Input Cleaning).</Documentation>
       </InputProperty>
       <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
@@ -225,6 +285,36 @@
         <Property name="GeodesicMethod" />
         <Property name="NumberOfThreads" />
       </PropertyGroup>
+      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
+                         command="SetMergeDuplicatePoints" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
+                         command="SetRemoveDegenerateFaces" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
+                         command="SetTriangulatePolygons" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OrientFaces" label="Orient Faces"
+                         command="SetOrientFaces" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Input Cleaning">
+        <Property name="MergeDuplicatePoints" />
+        <Property name="RemoveDegenerateFaces" />
+        <Property name="TriangulatePolygons" />
+        <Property name="OrientFaces" />
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
       </Hints>
@@ -242,7 +332,7 @@
         present, and computes them otherwise. Seeds can be given instead: point
         ids, or the nearest vertices of the points on the Seed Points input (for
         instance picked points from Extract Selection); then the automatic
-        selection is skipped. The input must be a triangle mesh.
+        selection is skipped. Polygons are triangulated first.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -331,6 +421,36 @@
         <Property name="FeaturePointMode" />
         <Property name="NumberOfSamples" />
         <Property name="GeodesicMethod" />
+      </PropertyGroup>
+      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
+                         command="SetMergeDuplicatePoints" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
+                         command="SetRemoveDegenerateFaces" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
+                         command="SetTriangulatePolygons" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OrientFaces" label="Orient Faces"
+                         command="SetOrientFaces" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Input Cleaning">
+        <Property name="MergeDuplicatePoints" />
+        <Property name="RemoveDegenerateFaces" />
+        <Property name="TriangulatePolygons" />
+        <Property name="OrientFaces" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
@@ -447,6 +567,36 @@
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
         <Property name="ConcaveCreaseFactor" />
+      </PropertyGroup>
+      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
+                         command="SetMergeDuplicatePoints" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
+                         command="SetRemoveDegenerateFaces" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
+                         command="SetTriangulatePolygons" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OrientFaces" label="Orient Faces"
+                         command="SetOrientFaces" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Input Cleaning">
+        <Property name="MergeDuplicatePoints" />
+        <Property name="RemoveDegenerateFaces" />
+        <Property name="TriangulatePolygons" />
+        <Property name="OrientFaces" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
@@ -660,6 +810,36 @@
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
         <Property name="ConcaveCreaseFactor" />
+      </PropertyGroup>
+      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
+                         command="SetMergeDuplicatePoints" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
+                         command="SetRemoveDegenerateFaces" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
+                         command="SetTriangulatePolygons" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OrientFaces" label="Orient Faces"
+                         command="SetOrientFaces" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Input Cleaning">
+        <Property name="MergeDuplicatePoints" />
+        <Property name="RemoveDegenerateFaces" />
+        <Property name="TriangulatePolygons" />
+        <Property name="OrientFaces" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />

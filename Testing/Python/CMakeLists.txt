@@ -38,3 +38,33 @@ foreach (_e IN ITEMS segment_animal picked_seeds evaluate_against_truth)
       ENVIRONMENT "PYTHONPATH=${MESHSEG_PYTHONPATH};${MESHSEG_PRELOAD_ENV}" LABELS "python;example")
   endif ()
 endforeach ()
+
+# The bad-input corpus (Testing/Data/BadInput, made by its make_corpus.py):
+# one test per case, through the reader, every filter and `meshseg segment`.
+set(_meshseg_bad_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/BadInput")
+file(READ "${_meshseg_bad_dir}/cases.json" _meshseg_bad_json)
+string(JSON _meshseg_bad_count LENGTH "${_meshseg_bad_json}")
+math(EXPR _meshseg_bad_last "${_meshseg_bad_count} - 1")
+foreach (_i RANGE ${_meshseg_bad_last})
+  string(JSON _case MEMBER "${_meshseg_bad_json}" ${_i})
+  add_test(NAME MeshSegBadInput-${_case}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBadInput.py" "${_case}"
+      "$<TARGET_FILE:meshseg>" "${_meshseg_bad_dir}" "${CMAKE_BINARY_DIR}/Testing/Temporary/BadInput")
+  set_tests_properties(MeshSegBadInput-${_case} PROPERTIES
+    ENVIRONMENT "${_meshseg_py_env}" LABELS "python;robustness" TIMEOUT 120)
+endforeach ()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_meshseg_bad_dir}/cases.json")
+
+# Absurd parameters, through every filter and the tool.
+add_test(NAME MeshSegBadParameters
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBadParameters.py"
+    "$<TARGET_FILE:meshseg>" "${CMAKE_CURRENT_SOURCE_DIR}/../../Data"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/BadParameters")
+set_tests_properties(MeshSegBadParameters PROPERTIES
+  ENVIRONMENT "${_meshseg_py_env}" LABELS "python;robustness" TIMEOUT 300)
+
+# A million faces with a single seed.
+add_test(NAME MeshSegLargeSingleSeed
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestLargeSingleSeed.py")
+set_tests_properties(MeshSegLargeSingleSeed PROPERTIES
+  ENVIRONMENT "${_meshseg_py_env}" LABELS "python;robustness" TIMEOUT 600)
