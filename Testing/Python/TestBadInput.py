@@ -62,7 +62,8 @@ def run(algorithm):
 
 def raw_polydata(text):
     """The file's data as a vtkPolyData, without the reader's checks: faces
-    of two points become lines, ids are taken as they are."""
+    of one point become vertex cells, of two points lines, ids are taken as
+    they are."""
     tokens = []
     for line in text.splitlines():
         line = line.split("#")[0].split()
@@ -75,10 +76,10 @@ def raw_polydata(text):
     points.SetDataTypeToDouble()
     for row in tokens[1:1 + nv]:
         points.InsertNextPoint(*[float(x) for x in row[:3]])
-    polys, lines = vtkCellArray(), vtkCellArray()
+    polys, lines, verts = vtkCellArray(), vtkCellArray(), vtkCellArray()
     for row in tokens[1 + nv:1 + nv + nf]:
         ids = [int(x) for x in row[1:1 + int(row[0])]]
-        target = lines if len(ids) == 2 else polys
+        target = verts if len(ids) == 1 else (lines if len(ids) == 2 else polys)
         target.InsertNextCell(len(ids))
         for i in ids:
             target.InsertCellPoint(i)
@@ -86,6 +87,7 @@ def raw_polydata(text):
     mesh.SetPoints(points)
     mesh.SetPolys(polys)
     mesh.SetLines(lines)
+    mesh.SetVerts(verts)
     return mesh
 
 

@@ -127,6 +127,10 @@ def main():
         message="a face needs at least 3", note="OFF faces of two vertices (lines)",
         raw="no triangles")
 
+    add("vertices_only", "OFF\n3 3 0\n0 0 0\n1 0 0\n0 1 0\n1 0\n1 1\n1 2\n", "error",
+        message="a face needs at least 3", note="OFF faces of one vertex (vertex cells)",
+        raw="no triangles")
+
     # Files the reader reads, that the filters must refuse.
     add("point_cloud", off(sp, []), "ok", "error", message="no triangles", note="vertices, no faces")
     add("all_same_point", off([(1.0, 2.0, 3.0)] * 6, [(0, 1, 2), (2, 3, 4), (3, 4, 5), (0, 2, 5)]),
