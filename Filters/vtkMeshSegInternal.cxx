@@ -297,22 +297,6 @@ int FillMeshAndPointsPorts(int port, vtkInformation* info)
   return 1;
 }
 
-InputStatus PrepareInput(vtkAlgorithm* self, vtkPolyData* input, vtkPolyData* output,
-  meshseg::Points& V, meshseg::Triangles& F, std::string& error)
-{
-  output->Initialize(); // an error leaves the output empty
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    vtkWarningWithObjectMacro(self, "Empty input: nothing to compute.");
-    if (input)
-    {
-      output->ShallowCopy(input);
-    }
-    return InputStatus::Empty;
-  }
-  return ToCoreMesh(input, V, F, error) ? InputStatus::Ready : InputStatus::Error;
-}
-
 meshseg::ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double begin, double end)
 {
   return [algorithm, begin, end](double fraction) {

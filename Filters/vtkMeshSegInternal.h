@@ -109,21 +109,6 @@ void AddSegmentArrays(vtkPolyData* output, const meshseg::Points& V, const meshs
  */
 int FillMeshAndPointsPorts(int port, vtkInformation* info);
 
-/// Outcome of PrepareInput.
-enum class InputStatus
-{
-  Ready, ///< V and F hold the mesh: compute
-  Empty, ///< empty input: the output is a pass-through copy, a warning was given
-  Error  ///< unusable input: `error` says why, the output is empty
-};
-
-/**
- * The common start of the filters' RequestData: empties `output`, passes an
- * empty input through with a warning, converts a triangle mesh (ToCoreMesh).
- */
-InputStatus PrepareInput(vtkAlgorithm* self, vtkPolyData* input, vtkPolyData* output,
-  meshseg::Points& V, meshseg::Triangles& F, std::string& error);
-
 /**
  * A progress callback for the core that maps [0, 1] to [begin, end] of the
  * algorithm's progress and returns false when the algorithm was asked to

@@ -18,6 +18,8 @@ build="${BUILD_DIR:-$root/build}"
 bash "$root/Scripts/build.sh" "${cmake_args[@]}"
 
 # Both VTKs on Debian are built for X only: render tests need a display.
+# --timeout: a test without its own TIMEOUT is stopped after 15 minutes
+# (a hang fails instead of blocking CI).
 cd "$build"
 xvfb-run -a -s '-screen 0 1024x768x24 -noreset' \
-  ctest --output-on-failure -j "${MESHSEG_JOBS:-2}" "$@"
+  ctest --output-on-failure --timeout 900 -j "${MESHSEG_JOBS:-2}" "$@"
