@@ -50,9 +50,14 @@ if (MESHSEG_ENABLE_SANITIZERS)
   # Python and ParaView executables are not instrumented: tests that load the
   # instrumented module into them preload the ASan runtime. Leak checking is
   # off there (the interpreters keep their objects until exit).
+  # libstdc++ is preloaded with it: loaded later (by the module), ASan's
+  # interceptor of __cxa_throw finds no real function and aborts on the
+  # first C++ exception ("CHECK failed: asan_interceptors.cpp").
   execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
     OUTPUT_VARIABLE _meshseg_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(MESHSEG_PRELOAD_ENV "LD_PRELOAD=${_meshseg_libasan}" "ASAN_OPTIONS=detect_leaks=0")
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libstdc++.so
+    OUTPUT_VARIABLE _meshseg_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(MESHSEG_PRELOAD_ENV "LD_PRELOAD=${_meshseg_libasan}:${_meshseg_libstdcxx}" "ASAN_OPTIONS=detect_leaks=0")
   # Mesa's llvmpipe driver (loaded and unloaded by the GL library) leaks
   # 112 bytes per context, from a module LeakSanitizer can no longer name, so
   # no suppression can match it: tests that render run without leak checks.
