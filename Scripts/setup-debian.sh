@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages MeshSeg needs to build, test and run
-# (ParaView 5.11 with its VTK 9.2, Eigen, GoogleTest, Google Benchmark, Xvfb).
+# (ParaView 5.11 with its VTK 9.2, Eigen, GoogleTest, Google Benchmark, Xvfb,
+# Valgrind).
 # Uses sudo when not run as root. Does nothing when all are installed.
 set -euo pipefail
 
@@ -8,7 +9,7 @@ packages=(
   cmake ninja-build g++ git
   paraview paraview-dev python3-paraview python3-numpy python3-mpi4py mpi-default-bin
   libeigen3-dev libgtest-dev libbenchmark-dev
-  xvfb xauth libgl1-mesa-dri libglx-mesa0 libqt5svg5
+  xvfb xauth libgl1-mesa-dri libglx-mesa0 libqt5svg5 valgrind
   # paraview-dev's CMake files look for these without depending on them:
   libavcodec-dev libavformat-dev libavutil-dev libswresample-dev libswscale-dev
   libdouble-conversion-dev libegl-dev libgles-dev libglx-dev libopengl-dev libgl-dev
