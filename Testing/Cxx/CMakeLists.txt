@@ -6,6 +6,7 @@ vtk_add_test_cxx(MeshSegFiltersCxxTests tests
   TestGeometryFilters.cxx,NO_VALID
   TestSegmentationFilters.cxx,NO_VALID
   TestDistributedMerge.cxx,NO_VALID
+  TestConcurrentFilters.cxx,NO_VALID
   TestOFFReaderRender.cxx
   TestCurvaturesRender.cxx
   TestGeodesicDistanceRender.cxx
@@ -18,7 +19,7 @@ vtk_test_cxx_executable(MeshSegFiltersCxxTests tests
 # whose header needs the core's include paths (no core code is linked in).
 target_link_libraries(MeshSegFiltersCxxTests PRIVATE MeshSegCore)
 # The bundled meshes and scratch files are passed by path.
-foreach (_t IN ITEMS TestOFFReader TestGeometryFilters TestSegmentationFilters TestOFFReaderRender TestCurvaturesRender TestGeodesicDistanceRender TestPointGuidedSegmentationRender TestSeedSelectionRender)
+foreach (_t IN ITEMS TestOFFReader TestGeometryFilters TestSegmentationFilters TestConcurrentFilters TestOFFReaderRender TestCurvaturesRender TestGeodesicDistanceRender TestPointGuidedSegmentationRender TestSeedSelectionRender)
   set_property(TEST "MeshSeg::FiltersCxx-${_t}" APPEND PROPERTY
     ENVIRONMENT "MESHSEG_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../Data;MESHSEG_TEMP_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary")
   if (_t MATCHES "Render$" AND MESHSEG_RENDER_ENV)
