@@ -14,14 +14,14 @@ if ! command -v valgrind > /dev/null; then
   echo "memcheck: SKIPPED: valgrind is not installed (Debian package valgrind)"
   exit 0
 fi
+if grep -qs "^MESHSEG_ENABLE_SANITIZERS:BOOL=ON" "$build/CMakeCache.txt"; then
+  echo "memcheck: $build is a sanitizer build; Valgrind needs a build without them" >&2
+  exit 1
+fi
 shopt -s nullglob
 programs=("$build"/bin/MeshSegCoreTest*)
 if [ "${#programs[@]}" -eq 0 ]; then
   echo "memcheck: no core test programs in $build/bin (is BUILD_TESTING on?)" >&2
-  exit 1
-fi
-if grep -qs "^MESHSEG_ENABLE_SANITIZERS:BOOL=ON" "$build/CMakeCache.txt"; then
-  echo "memcheck: $build is a sanitizer build; Valgrind needs a build without them" >&2
   exit 1
 fi
 logs="$build/Testing/Memcheck"
@@ -30,8 +30,9 @@ mkdir -p "$logs"
 export MESHSEG_SHARED_DIR="${MESHSEG_SHARED_DIR:-$root/../shared}"
 # Left out: the four cases that loop over benchmark meshes of up to 50k faces
 # (exact geodesics, heat against exact, curvature on every mesh, the metrics
-# against SegEval's values). They take 8-130 s each natively, 10-20 times
-# that under Valgrind, and run code the other cases run on smaller meshes.
+# against SegEval's values). They take seconds to minutes each natively, 10
+# to 20 times that under Valgrind, and run code the other cases run on
+# smaller meshes.
 # MESHSEG_MEMCHECK_FILTER='*' runs every case.
 filter="${MESHSEG_MEMCHECK_FILTER:--ExactGeodesic.BenchmarkMeshes:HeatGeodesic.BenchmarkMeshesAgainstExactGeodesics:Curvature.PSBMeshNoNaNAndTiming:SegmentationMetrics.MatchesSegEvalOnPSB}"
 
