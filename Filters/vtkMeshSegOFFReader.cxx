@@ -76,7 +76,9 @@ bool ParseInteger(const std::string& tok, long long& value)
   char* end = nullptr;
   errno = 0;
   value = std::strtoll(tok.c_str(), &end, 10);
-  return errno == 0 && end && *end == '\0';
+  // The whole token must be the number: a NUL byte in it (binary data) would
+  // otherwise end the text strtoll sees, and "\0\0" would read as 0.
+  return errno == 0 && end == tok.c_str() + tok.size();
 }
 
 bool ParseDouble(const std::string& tok, double& value)
@@ -89,8 +91,8 @@ bool ParseDouble(const std::string& tok, double& value)
   errno = 0;
   value = std::strtod(tok.c_str(), &end);
   // ERANGE on underflow (denormals) is harmless; overflow gives inf, which the
-  // caller rejects as non-finite.
-  return end && *end == '\0';
+  // caller rejects as non-finite. As above, the whole token must be the number.
+  return end == tok.c_str() + tok.size();
 }
 
 /// True when the keyword is an OFF header: [ST][C][N][4][n]OFF.
@@ -369,6 +371,16 @@ vtkMeshSegOFFReader::~vtkMeshSegOFFReader()
 }
 
 //------------------------------------------------------------------------------
+void vtkMeshSegOFFReader::SetInputString(const std::string& text)
+{
+  if (text != this->InputString)
+  {
+    this->InputString = text;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 int vtkMeshSegOFFReader::CanReadFile(const char* fileName)
 {
   if (!fileName)
@@ -412,22 +424,38 @@ int vtkMeshSegOFFReader::RequestData(
     return 1;
   }
 
-  if (!this->FileName || !*this->FileName)
+  // The source: the input string or the file.
+  std::istringstream text;
+  std::ifstream file;
+  std::istream* in = nullptr;
+  std::string source;
+  if (this->ReadFromInputString)
   {
-    vtkErrorMacro("No FileName was set.");
-    this->SetErrorCode(vtkErrorCode::NoFileNameError);
-    return 0;
+    text.str(this->InputString);
+    in = &text;
+    source = "input string";
   }
-  std::ifstream in(this->FileName);
-  if (!in)
+  else
   {
-    vtkErrorMacro("Cannot open OFF file '" << this->FileName << "'.");
-    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-    return 0;
+    if (!this->FileName || !*this->FileName)
+    {
+      vtkErrorMacro("No FileName was set.");
+      this->SetErrorCode(vtkErrorCode::NoFileNameError);
+      return 0;
+    }
+    file.open(this->FileName);
+    if (!file)
+    {
+      vtkErrorMacro("Cannot open OFF file '" << this->FileName << "'.");
+      this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+      return 0;
+    }
+    in = &file;
+    source = std::string("file '") + this->FileName + "'";
   }
 
   OFFMesh mesh;
-  ParseOFF(in, mesh, [this](double fraction) {
+  ParseOFF(*in, mesh, [this](double fraction) {
     this->UpdateProgress(fraction);
     return !this->GetAbortExecute();
   });
@@ -437,13 +465,13 @@ int vtkMeshSegOFFReader::RequestData(
     {
       return 1; // aborted by the user: empty output, no error
     }
-    vtkErrorMacro("Malformed OFF file '" << this->FileName << "': " << mesh.Error);
+    vtkErrorMacro("Malformed OFF " << source << ": " << mesh.Error);
     this->SetErrorCode(vtkErrorCode::FileFormatError);
     return 0;
   }
   if (!mesh.Warning.empty())
   {
-    vtkWarningMacro("OFF file '" << this->FileName << "': " << mesh.Warning);
+    vtkWarningMacro("OFF " << source << ": " << mesh.Warning);
   }
 
   vtkNew<vtkPoints> points;
@@ -472,4 +500,6 @@ void vtkMeshSegOFFReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "ReadFromInputString: " << (this->ReadFromInputString ? "On" : "Off") << "\n";
+  os << indent << "InputString: " << this->InputString.size() << " bytes\n";
 }

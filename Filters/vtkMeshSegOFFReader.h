@@ -30,6 +30,9 @@
  * vertex indices out of range. Data after the last announced face is
  * ignored with a warning.
  *
+ * The mesh can also be read from memory: set ReadFromInputString on and put
+ * the file's text in InputString (FileName is then not used).
+ *
  * Under ParaView with several ranks the file is read once, by piece 0; the
  * other pieces are empty.
  *
@@ -40,6 +43,8 @@
 
 #include "MeshSegFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <string> // for std::string
 
 class MESHSEGFILTERS_EXPORT vtkMeshSegOFFReader : public vtkPolyDataAlgorithm
 {
@@ -56,6 +61,26 @@ public:
   vtkGetStringMacro(FileName);
   ///@}
 
+  ///@{
+  /**
+   * Read the OFF text held in InputString instead of the file FileName.
+   * Default: off. The same parsing rules and errors apply; messages name the
+   * source "input string".
+   */
+  vtkSetMacro(ReadFromInputString, bool);
+  vtkGetMacro(ReadFromInputString, bool);
+  vtkBooleanMacro(ReadFromInputString, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The OFF text read when ReadFromInputString is on (it may hold any bytes,
+   * including NUL). Default: empty.
+   */
+  void SetInputString(const std::string& text);
+  const std::string& GetInputString() const { return this->InputString; }
+  ///@}
+
   /**
    * Return 1 if the file looks like an OFF file (its first keyword ends in
    * "OFF"), 0 otherwise. Used by ParaView's reader factory.
@@ -70,6 +95,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* FileName = nullptr;
+  bool ReadFromInputString = false;
+  std::string InputString;
 
 private:
   vtkMeshSegOFFReader(const vtkMeshSegOFFReader&) = delete;

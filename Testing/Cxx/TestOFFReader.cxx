@@ -237,6 +237,11 @@ void TestMalformed(const std::string& dir)
     { "zero-vertex-face", "OFF\n4 2 0\n" + v4 + "3 0 1 2\n0\n" },
     { "short-face", "OFF\n4 2 0\n" + v4 + "3 0 1 2\n4 0 2 3\n" },
     { "non-numeric-face-size", "OFF\n4 2 0\n" + v4 + "3 0 1 2\nx 0 2 3\n" },
+    // NUL bytes (binary data) inside numbers: not read as the digits before.
+    { "nul-in-count", std::string("OFF\n4\0x 2 0\n", 12) + v4 + "3 0 1 2\n3 0 2 3\n" },
+    { "nul-counts", std::string("\0\0 \0\0\n", 6) + v4 },
+    { "nul-in-coordinate", std::string("OFF\n4 2 0\n0 0 0\n1\0z 0 0\n", 24) + "1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n" },
+    { "nul-in-index", "OFF\n4 2 0\n" + v4 + "3 0 1 2\n" + std::string("3 0 2\0 3\n", 9) },
   };
   vtkNew<vtkMeshSegOFFReader> shared; // one reader for all: state must reset
   const std::string good = WriteFile(dir, "good.off", "OFF\n4 2 0\n" + v4 + "3 0 1 2\n3 0 2 3\n");
@@ -271,6 +276,40 @@ void TestMalformed(const std::string& dir)
   CHECK(vtkMeshSegOFFReader::CanReadFile(nullptr) == 0, "CanReadFile(nullptr)");
 }
 
+/// ReadFromInputString: the same parsing from memory, errors naming the
+/// input string, a new string re-executes, and off reads the file again.
+void TestInputString(const std::string& dir)
+{
+  const std::string tet = "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  vtkNew<vtkMeshSegOFFReader> reader;
+  CHECK(!reader->GetReadFromInputString() && reader->GetInputString().empty(), "defaults");
+  reader->ReadFromInputStringOn();
+  reader->SetInputString(tet);
+  vtkNew<vtkTest::ErrorObserver> observer;
+  reader->AddObserver(vtkCommand::ErrorEvent, observer);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  reader->Update();
+  CHECK(!observer->GetError(), "a string reads cleanly: " << observer->GetErrorMessage());
+  CHECK(reader->GetOutput()->GetNumberOfPoints() == 4 && reader->GetOutput()->GetNumberOfPolys() == 4,
+    "the tetrahedron from a string");
+
+  reader->SetInputString("OFF\n4 4 6\n0 0 0\n");
+  reader->Update();
+  CHECK(observer->GetError(), "a truncated string gives an error");
+  CHECK(observer->GetErrorMessage().find("input string") != std::string::npos,
+    "the error names the input string: " << observer->GetErrorMessage());
+  CHECK(reader->GetOutput()->GetNumberOfPoints() == 0 && reader->GetErrorCode() != 0,
+    "a truncated string gives an empty output and an error code");
+  observer->Clear();
+
+  // Off: the file is read, whatever the string holds.
+  reader->SetFileName(WriteFile(dir, "string-off.off", tet).c_str());
+  reader->ReadFromInputStringOff();
+  reader->Update();
+  CHECK(!observer->GetError() && reader->GetOutput()->GetNumberOfPolys() == 4,
+    "ReadFromInputString off reads the file");
+}
+
 void TestBundled()
 {
   const char* data = std::getenv("MESHSEG_DATA_DIR");
@@ -295,6 +334,7 @@ int TestOFFReader(int argc, char* argv[])
   TestRoundTrip(dir);
   TestVariants(dir);
   TestMalformed(dir);
+  TestInputString(dir);
   TestBundled();
   if (MeshSegTestCheck::Failures())
   {
