@@ -38,6 +38,37 @@
 #include <unordered_map>
 #include <unordered_set>
 
+namespace
+{
+/// False (with a message) when a cell of `cells` refers to a point id
+/// outside [0, np): such ids would make the triangulation and the core read
+/// outside the points.
+bool CheckPointIds(
+  vtkCellArray* cells, vtkIdType np, vtkIdType firstCell, const char* kind, std::string& error)
+{
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  vtkIdType c = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++c)
+  {
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= np)
+      {
+        std::ostringstream os;
+        os << kind << " " << c << " (cell " << firstCell + c << ") refers to point " << ids[k]
+           << ", out of range [0, " << np << ")";
+        error = os.str();
+        return false;
+      }
+    }
+  }
+  return true;
+}
+} // namespace
+
 namespace vtkMeshSegInternal
 {
 bool ToCoreMesh(vtkPolyData* input, meshseg::Points& V, meshseg::Triangles& F, std::string& error,
@@ -90,6 +121,11 @@ bool ToCoreMesh(vtkPolyData* input, meshseg::Points& V, meshseg::Triangles& F, s
   if (polys->GetNumberOfCells() > std::numeric_limits<meshseg::Index>::max())
   {
     error = "the mesh has too many triangles for MeshSeg (limit 2^31 - 1)";
+    return false;
+  }
+  if (!CheckPointIds(polys, np, input->GetNumberOfVerts() + input->GetNumberOfLines(), "triangle",
+        error))
+  {
     return false;
   }
 
@@ -151,6 +187,15 @@ bool ToCoreMeshTriangulating(vtkPolyData* input, meshseg::Points& V, meshseg::Tr
   {
     return ToCoreMesh(input, V, F, error, &triangleCell);
   }
+  // vtkTriangleFilter reads the points of every cell without a check.
+  const vtkIdType np = input->GetNumberOfPoints();
+  const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  if (!CheckPointIds(input->GetPolys(), np, firstPoly, "polygon", error) ||
+    !CheckPointIds(
+      input->GetStrips(), np, firstPoly + input->GetNumberOfPolys(), "triangle strip", error))
+  {
+    return false;
+  }
   // Triangulate a copy holding only the surface cells, tagged with their
   // input cell ids (polys come after verts and lines, strips last).
   vtkNew<vtkPolyData> surface;
@@ -159,12 +204,11 @@ bool ToCoreMeshTriangulating(vtkPolyData* input, meshseg::Points& V, meshseg::Tr
   surface->SetStrips(input->GetStrips());
   vtkNew<vtkIdTypeArray> ids;
   ids->SetName("vtkMeshSegCellId");
-  const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
   const vtkIdType count = input->GetNumberOfPolys() + input->GetNumberOfStrips();
   ids->SetNumberOfTuples(count);
   for (vtkIdType c = 0; c < count; ++c)
   {
-    ids->SetValue(c, first + c);
+    ids->SetValue(c, firstPoly + c);
   }
   surface->GetCellData()->AddArray(ids);
   vtkNew<vtkTriangleFilter> triangulate;
@@ -173,14 +217,40 @@ bool ToCoreMeshTriangulating(vtkPolyData* input, meshseg::Points& V, meshseg::Tr
   triangulate->PassLinesOff();
   triangulate->Update();
   vtkPolyData* tri = triangulate->GetOutput();
-  if (!ToCoreMesh(tri, V, F, error))
-  {
-    return false;
-  }
   auto* map = vtkIdTypeArray::SafeDownCast(tri->GetCellData()->GetArray("vtkMeshSegCellId"));
-  if (!map || map->GetNumberOfTuples() != F.rows())
+  if (!map || map->GetNumberOfTuples() != tri->GetNumberOfCells())
   {
     error = "triangulating the input failed";
+    return false;
+  }
+  // vtkTriangleFilter drops the polygons its ear cutting fails on (some
+  // warped or self-overlapping quads, polygons with repeated points): they
+  // would lose their faces and get no label. Add them as triangle fans.
+  std::vector<char> covered(static_cast<std::size_t>(input->GetNumberOfCells()), 0);
+  for (vtkIdType t = 0; t < map->GetNumberOfTuples(); ++t)
+  {
+    covered[static_cast<std::size_t>(map->GetValue(t))] = 1;
+  }
+  auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  vtkIdType c = firstPoly;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++c)
+  {
+    vtkIdType n = 0;
+    const vtkIdType* cell = nullptr;
+    it->GetCurrentCell(n, cell);
+    if (covered[static_cast<std::size_t>(c)])
+    {
+      continue;
+    }
+    for (vtkIdType k = 1; k + 1 < n; ++k)
+    {
+      const vtkIdType fan[3] = { cell[0], cell[k], cell[k + 1] };
+      tri->GetPolys()->InsertNextCell(3, fan);
+      map->InsertNextValue(c);
+    }
+  }
+  if (!ToCoreMesh(tri, V, F, error))
+  {
     return false;
   }
   triangleCell.assign(map->GetPointer(0), map->GetPointer(0) + map->GetNumberOfTuples());
