@@ -42,6 +42,32 @@ option(MESHSEG_WRAP_PYTHON "Build the `meshseg` Python package" ON)
 option(MESHSEG_BUILD_PARAVIEW_PLUGIN "Build the MeshSeg ParaView plugin when ParaView is found" ON)
 option(MESHSEG_BUILD_BENCHMARKS "Build the Google Benchmark programs in Benchmarks/" ON)
 option(MESHSEG_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MESHSEG_ENABLE_FUZZING "Build the libFuzzer targets in Testing/Fuzz (clang only)" OFF)
+
+if (MESHSEG_ENABLE_FUZZING)
+  # libFuzzer targets (Testing/Fuzz): the project code is instrumented for
+  # coverage, ASan and UBSan; the fuzzers link libFuzzer's main.
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang" OR NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MESHSEG_ENABLE_FUZZING needs clang (libFuzzer): configure a new build "
+      "directory with CC=clang CXX=clang++ (found C: ${CMAKE_C_COMPILER_ID}, "
+      "C++: ${CMAKE_CXX_COMPILER_ID}).")
+  endif ()
+  if (MESHSEG_ENABLE_SANITIZERS)
+    message(FATAL_ERROR "MESHSEG_ENABLE_FUZZING already enables ASan and UBSan: "
+      "turn MESHSEG_ENABLE_SANITIZERS off.")
+  endif ()
+  set(_meshseg_fuzz_flags -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined -g)
+  add_compile_options(-fsanitize=fuzzer-no-link ${_meshseg_fuzz_flags})
+  add_link_options(${_meshseg_fuzz_flags})
+  # The fuzzing build holds the module and the fuzzers only: the Python
+  # package, the plugin, the tool, the benchmarks and the other tests would
+  # need the clang ASan runtime preloaded into programs that are not
+  # instrumented. (ParaView is still looked for: it provides VTK.)
+  set(MESHSEG_WRAP_PYTHON OFF)
+  set(MESHSEG_BUILD_BENCHMARKS OFF)
+  message(STATUS "MeshSeg: fuzzing build: only the module and Testing/Fuzz are built")
+endif ()
 
 if (MESHSEG_ENABLE_SANITIZERS)
   set(_meshseg_san_flags -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -108,11 +134,15 @@ set(MESHSEG_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
 set(MESHSEG_PYTHONPATH "${CMAKE_BINARY_DIR}/lib/python3/dist-packages")
 set(MESHSEG_PLUGIN_FILE "${CMAKE_BINARY_DIR}/lib/paraview-plugins/MeshSeg/MeshSeg.so")
 
+set(_meshseg_module_tests "${BUILD_TESTING}")
+if (MESHSEG_ENABLE_FUZZING)
+  set(_meshseg_module_tests OFF)
+endif ()
 vtk_module_scan(
   MODULE_FILES        "${CMAKE_CURRENT_SOURCE_DIR}/Filters/meshseg.module"
   REQUEST_MODULES     MeshSeg::Filters
   PROVIDES_MODULES    meshseg_modules
-  ENABLE_TESTS        "${BUILD_TESTING}")
+  ENABLE_TESTS        "${_meshseg_module_tests}")
 
 vtk_module_build(
   MODULES                     ${meshseg_modules}
@@ -145,7 +175,7 @@ if (MESHSEG_WRAP_PYTHON)
     DESTINATION "lib/python3/dist-packages/meshseg")
 endif ()
 
-if (MESHSEG_HAVE_PARAVIEW)
+if (MESHSEG_HAVE_PARAVIEW AND NOT MESHSEG_ENABLE_FUZZING)
   paraview_plugin_scan(
     PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
     PROVIDES_PLUGINS  meshseg_plugins
@@ -158,7 +188,13 @@ if (MESHSEG_HAVE_PARAVIEW)
     TARGET                MeshSeg::Plugins)
 endif ()
 
-add_subdirectory(Apps)
+if (NOT MESHSEG_ENABLE_FUZZING)
+  add_subdirectory(Apps)
+endif ()
+if (MESHSEG_ENABLE_FUZZING OR BUILD_TESTING)
+  # The fuzzers (fuzzing build) or their corpus replay tests (other builds).
+  add_subdirectory(Testing/Fuzz)
+endif ()
 if (MESHSEG_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
   if (benchmark_FOUND)
@@ -167,7 +203,7 @@ if (MESHSEG_BUILD_BENCHMARKS)
     message(STATUS "MeshSeg: Google Benchmark not found: benchmarks are not built")
   endif ()
 endif ()
-if (BUILD_TESTING)
+if (BUILD_TESTING AND NOT MESHSEG_ENABLE_FUZZING)
   # Testing/ itself is added by vtk_module_build (TEST_DIRECTORY_NAME); the
   # test data target must be declared once all tests are.
   include(ExternalData)
