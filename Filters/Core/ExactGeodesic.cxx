@@ -164,6 +164,24 @@ void ExactGeodesicSolver::UpdateVertex(Index v, double d, Index label)
   }
 }
 
+bool ExactGeodesicSolver::SameCorners(Index f, Index g) const
+{
+  // A duplicated triangle (same three corners) is the same piece of surface:
+  // a window entering it across the edge it shares with its copy only folds
+  // paths back onto that copy, a reflection across the edge, never shorter.
+  // Without this test the copies pass windows back and forth until the
+  // window budget stops the query (found by fuzzing: 4 copies of a triangle).
+  if (f < 0 || g < 0)
+  {
+    return false;
+  }
+  std::array<Index, 3> a{ FaceVerts[3 * f], FaceVerts[3 * f + 1], FaceVerts[3 * f + 2] };
+  std::array<Index, 3> b{ FaceVerts[3 * g], FaceVerts[3 * g + 1], FaceVerts[3 * g + 2] };
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b;
+}
+
 void ExactGeodesicSolver::EmitFromVertex(Index v)
 {
   Emitted[v] = D[v];
@@ -490,7 +508,7 @@ void ExactGeodesicSolver::Compute(const std::vector<Index>& sources, double maxD
     for (Index i = EFOffsets[w.edge]; i < EFOffsets[w.edge + 1]; ++i)
     {
       const Index g = EFFaces[i];
-      if (g != w.fromFace)
+      if (g != w.fromFace && !SameCorners(g, w.fromFace))
       {
         Propagate(w, g);
       }

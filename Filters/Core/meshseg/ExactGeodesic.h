@@ -169,6 +169,7 @@ private:
   void CreateWindow(Index edge, Index fromFace, double t0, double t1, double sx, double sy, double sigma,
     Index label);
   bool Trim(Window& w) const;
+  bool SameCorners(Index f, Index g) const;
   void Propagate(const Window& w, Index face);
   void Push(double key, std::uint32_t id, std::uint32_t kind);
 
