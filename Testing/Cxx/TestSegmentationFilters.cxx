@@ -11,6 +11,7 @@
 #include "vtkMeshSegSeedSelection.h"
 #include "vtkMeshSegSegmentation.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -228,6 +229,51 @@ void TestSegmentation()
   CHECK(q->GetNumberOfCells() == 6 && q->GetNumberOfPolys() == 6, "quad input keeps its cells");
   const int kq = CheckLabels(q, q->GetCellData()->GetArray("SegmentId"), "quad cube");
   CHECK(kq >= 1 && kq <= 2, "two user seeds give at most two segments");
+
+  // A warped cube (one quad self-overlapping in projection): vtkTriangleFilter
+  // drops that quad, which must still be triangulated and labelled. And a
+  // polygon point id out of range is an error, before any triangulation.
+  const double warped[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 }, { 0, 0, 1 },
+    { 1, 0, -1.25 }, { -0.25, -1.25, 1 }, { 1, 1, 1 } };
+  const vtkIdType quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  auto makeCube = [&](bool withBadCell, vtkIdType badId) {
+    vtkNew<vtkPoints> points;
+    for (const auto& p : warped)
+    {
+      points->InsertNextPoint(p);
+    }
+    vtkNew<vtkCellArray> cells;
+    for (const auto& f : quads)
+    {
+      cells->InsertNextCell(4, f);
+    }
+    if (withBadCell)
+    {
+      const vtkIdType bad[4] = { 0, 1, badId, 2 };
+      cells->InsertNextCell(4, bad);
+    }
+    vtkSmartPointer<vtkPolyData> pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->SetPoints(points);
+    pd->SetPolys(cells);
+    return pd;
+  };
+  vtkNew<vtkMeshSegPointGuidedSegmentation> onWarped;
+  onWarped->SetInputData(makeCube(false, 0));
+  onWarped->AddSeedId(0);
+  onWarped->AddSeedId(7);
+  CHECK(!RunExpectingError(onWarped), "a warped quad cube segments without error");
+  vtkPolyData* w = onWarped->GetOutput();
+  CHECK(w->GetNumberOfCells() == 6, "warped cube keeps its cells");
+  CheckLabels(w, w->GetCellData()->GetArray("SegmentId"), "warped quad cube");
+  for (const vtkIdType badId : { vtkIdType(8), vtkIdType(-1), vtkIdType(1) << 31 })
+  {
+    vtkNew<vtkMeshSegPointGuidedSegmentation> onBadId;
+    onBadId->SetInputData(makeCube(true, badId));
+    onBadId->AddSeedId(0);
+    CHECK(RunExpectingError(onBadId), "polygon point id " << badId << " is an error");
+    CHECK(onBadId->GetOutput()->GetNumberOfCells() == 0, "bad point id: empty output");
+  }
 
   // Errors.
   vtkNew<vtkMeshSegSegmentation> noSeeds;

@@ -31,9 +31,14 @@
 namespace MeshSegFuzz
 {
 /// Keeps VTK's messages off the terminal (errors are expected and slow to
-/// print). Error events are still invoked, so filters see their steps fail.
+/// print), unless MESHSEG_FUZZ_VERBOSE is set (to look at one input). Error
+/// events are still invoked, so filters see their steps fail.
 inline bool SilenceVTK()
 {
+  if (std::getenv("MESHSEG_FUZZ_VERBOSE"))
+  {
+    return false;
+  }
   vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   return true;
