@@ -63,6 +63,29 @@ ExactGeodesicSolver::ExactGeodesicSolver(
       FaceEdgeIds[3 * f + k] = topology.FaceEdge(f, k);
     }
   }
+  // Duplicated triangles (the same three corners, in any order) are one piece
+  // of surface: windows enter, and vertices emit into, only the first of them.
+  // A window entering a copy across an edge it shares with another copy only
+  // folds paths back onto the same surface (never shorter), and exactly tied
+  // windows are not filtered, so copies multiplied windows until the window
+  // budget stopped the query (found by fuzzing).
+  {
+    std::vector<std::pair<std::array<Index, 3>, Index>> sorted(static_cast<size_t>(NF));
+    for (Index f = 0; f < NF; ++f)
+    {
+      std::array<Index, 3> key{ FaceVerts[3 * f], FaceVerts[3 * f + 1], FaceVerts[3 * f + 2] };
+      std::sort(key.begin(), key.end());
+      sorted[static_cast<size_t>(f)] = { key, f };
+    }
+    std::sort(sorted.begin(), sorted.end());
+    CanonicalFace.resize(static_cast<size_t>(NF));
+    for (size_t i = 0; i < sorted.size(); ++i)
+    {
+      const bool copy = i > 0 && sorted[i].first == sorted[i - 1].first;
+      CanonicalFace[static_cast<size_t>(sorted[i].second)] =
+        copy ? CanonicalFace[static_cast<size_t>(sorted[i - 1].second)] : sorted[i].second;
+    }
+  }
   const Index ne = topology.NumEdges();
   EdgeV.resize(ne);
   EdgeLen.resize(ne);
@@ -164,24 +187,6 @@ void ExactGeodesicSolver::UpdateVertex(Index v, double d, Index label)
   }
 }
 
-bool ExactGeodesicSolver::SameCorners(Index f, Index g) const
-{
-  // A duplicated triangle (same three corners) is the same piece of surface:
-  // a window entering it across the edge it shares with its copy only folds
-  // paths back onto that copy, a reflection across the edge, never shorter.
-  // Without this test the copies pass windows back and forth until the
-  // window budget stops the query (found by fuzzing: 4 copies of a triangle).
-  if (f < 0 || g < 0)
-  {
-    return false;
-  }
-  std::array<Index, 3> a{ FaceVerts[3 * f], FaceVerts[3 * f + 1], FaceVerts[3 * f + 2] };
-  std::array<Index, 3> b{ FaceVerts[3 * g], FaceVerts[3 * g + 1], FaceVerts[3 * g + 2] };
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  return a == b;
-}
-
 void ExactGeodesicSolver::EmitFromVertex(Index v)
 {
   Emitted[v] = D[v];
@@ -190,6 +195,10 @@ void ExactGeodesicSolver::EmitFromVertex(Index v)
   for (Index i = VFOffsets[v]; i < VFOffsets[v + 1]; ++i)
   {
     const Index f = VFFaces[i];
+    if (CanonicalFace[f] != f)
+    {
+      continue; // a copy of another face emits nothing of its own
+    }
     int j = 0;
     while (FaceVerts[3 * f + j] != v)
     {
@@ -508,7 +517,7 @@ void ExactGeodesicSolver::Compute(const std::vector<Index>& sources, double maxD
     for (Index i = EFOffsets[w.edge]; i < EFOffsets[w.edge + 1]; ++i)
     {
       const Index g = EFFaces[i];
-      if (g != w.fromFace && !SameCorners(g, w.fromFace))
+      if (g != w.fromFace && CanonicalFace[g] == g)
       {
         Propagate(w, g);
       }

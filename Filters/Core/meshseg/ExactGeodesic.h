@@ -169,7 +169,6 @@ private:
   void CreateWindow(Index edge, Index fromFace, double t0, double t1, double sx, double sy, double sigma,
     Index label);
   bool Trim(Window& w) const;
-  bool SameCorners(Index f, Index g) const;
   void Propagate(const Window& w, Index face);
   void Push(double key, std::uint32_t id, std::uint32_t kind);
 
@@ -185,6 +184,7 @@ private:
   std::vector<Index> VFOffsets, VFFaces;     // vertex -> faces
   std::vector<char> Emitter;                 // pseudo-source flag per vertex
   std::vector<char> DegenerateFace;
+  std::vector<Index> CanonicalFace;          // first face with the same corners
 
   // Per-query state (reused).
   double MaxDist = 0.0;
