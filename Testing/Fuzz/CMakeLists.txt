@@ -7,12 +7,11 @@ set(_meshseg_fuzz_names_FuzzOFFReader OFFReader)
 set(_meshseg_fuzz_names_FuzzSegmentation Segmentation)
 
 foreach (_t IN LISTS meshseg_fuzz_targets)
-  # Inputs replayed by the tests: the seed corpus and, when present, the
-  # inputs of fixed findings.
-  set(_inputs "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_t}")
-  if (IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${_t}")
-    list(APPEND _inputs "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${_t}")
-  endif ()
+  # Inputs replayed by the tests: the seed corpus and the inputs of fixed
+  # findings (a missing folder fails the test).
+  set(_inputs
+    "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_t}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${_t}")
   if (MESHSEG_ENABLE_FUZZING)
     set(_target ${_t})
     add_executable(${_target} ${_t}.cxx FuzzSupport.h)
