@@ -184,6 +184,7 @@ private:
   std::vector<Index> VFOffsets, VFFaces;     // vertex -> faces
   std::vector<char> Emitter;                 // pseudo-source flag per vertex
   std::vector<char> DegenerateFace;
+  std::vector<Index> CanonicalFace;          // first face with the same corners
 
   // Per-query state (reused).
   double MaxDist = 0.0;
