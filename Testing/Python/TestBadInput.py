@@ -24,6 +24,7 @@ from vtkmodules.vtkCommonCore import vtkCommand, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 case_name, tool, corpus, temp = sys.argv[1:5]
+temp = os.path.join(temp, case_name)  # the cases run in parallel
 cases = json.load(open(os.path.join(corpus, "cases.json")))
 case = cases[case_name]
 path = os.path.join(corpus, case["file"])

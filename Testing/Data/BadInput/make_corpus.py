@@ -111,10 +111,10 @@ def main():
     add("counts_too_large", "OFF\n2000000000 4000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "error",
         message="too large", note="counts far above the data (must not allocate them)")
     add("index_out_of_range", off(sp, sf[:-1] + [(0, 1, len(sp) + 5)]), "error", message="out of range",
-        raw="outside [0,",
+        raw="out of range",
         note="a face uses vertex #V + 5")
     add("negative_index", off(sp, sf[:-1] + [(0, -1, 2)]), "error", message="out of range",
-        raw="outside [0,")
+        raw="out of range")
     nan_pts = list(sp)
     nan_pts[3] = (float("nan"), 0.0, 0.0)
     add("nan_coordinates", off(nan_pts, sf), "error", message="non-finite",
