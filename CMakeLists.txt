@@ -80,7 +80,10 @@ set(_meshseg_vtk_components
   TestingCore TestingRendering)
 set(MESHSEG_HAVE_PARAVIEW OFF)
 if (MESHSEG_BUILD_PARAVIEW_PLUGIN)
-  find_package(ParaView 5.11 QUIET COMPONENTS RemotingCore RemotingServerManager)
+  # pqComponents (optional): the plugin's GUI part, which needs Qt 5's
+  # development files (Plugin/CMakeLists.txt).
+  find_package(ParaView 5.11 QUIET COMPONENTS RemotingCore RemotingServerManager
+    OPTIONAL_COMPONENTS pqComponents)
   if (ParaView_FOUND)
     set(MESHSEG_HAVE_PARAVIEW ON)
     message(STATUS "MeshSeg: ParaView ${ParaView_VERSION} found: building the plugin against its VTK")
@@ -91,8 +94,28 @@ endif ()
 if (MESHSEG_WRAP_PYTHON)
   list(APPEND _meshseg_vtk_components Python WrappingPythonCore)
 endif ()
-find_package(VTK 9.1 REQUIRED COMPONENTS ${_meshseg_vtk_components})
+# The plugin's GUI part links ParaView's pqComponents, whose VTK dependencies
+# name packages that Debian's paraview-dev does not depend on (libxml2-dev,
+# libhdf5-dev, libnetcdf-dev, libboost-dev, libqt5opengl5-dev): finding these
+# VTK modules finds those packages, or tells that one is missing.
+set(_meshseg_gui_vtk_components libxml2 hdf5 netcdf xdmf3 GUISupportQt)
+set(_meshseg_vtk_optional)
+if (MESHSEG_HAVE_PARAVIEW AND PARAVIEW_USE_QT AND ParaView_pqComponents_FOUND)
+  set(_meshseg_vtk_optional ${_meshseg_gui_vtk_components})
+endif ()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${_meshseg_vtk_components}
+  OPTIONAL_COMPONENTS ${_meshseg_vtk_optional})
 message(STATUS "MeshSeg: VTK ${VTK_VERSION} from ${VTK_DIR}")
+# Whether the plugin gets its GUI part (Plugin/CMakeLists.txt).
+set(MESHSEG_PARAVIEW_GUI OFF)
+if (_meshseg_vtk_optional)
+  set(MESHSEG_PARAVIEW_GUI ON)
+  foreach (_meshseg_component IN LISTS _meshseg_gui_vtk_components)
+    if (NOT VTK_${_meshseg_component}_FOUND)
+      set(MESHSEG_PARAVIEW_GUI OFF)
+    endif ()
+  endforeach ()
+endif ()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 

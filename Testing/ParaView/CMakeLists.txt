@@ -66,6 +66,37 @@ function (meshseg_skipped_test name reason)
   set_tests_properties("${name}" PROPERTIES LABELS "paraview" SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endfunction ()
 
+# Abort from the GUI: a test plugin (AbortClicker/; install component "testing") clicks the
+# status bar's abort button while Point Guided Segmentation runs on a
+# Loop-subdivided animal (96k faces); TestGUIAbort.py says what is checked.
+# Needs the plugin's GUI part (Qt 5 development files, see Plugin/CMakeLists.txt).
+if (MESHSEG_PARAVIEW AND MESHSEG_PARAVIEW_GUI)
+  paraview_plugin_scan(
+    PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/AbortClicker/paraview.plugin"
+    PROVIDES_PLUGINS  _meshseg_test_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    PLUGINS               ${_meshseg_test_plugins}
+    AUTOLOAD              ""
+    LIBRARY_SUBDIRECTORY  "paraview-test-plugins"
+    TARGET                MeshSeg::TestPlugins
+    PLUGINS_COMPONENT     "testing"
+    INSTALL_HEADERS       OFF)
+  set(_meshseg_clicker
+    "${CMAKE_BINARY_DIR}/lib/paraview-test-plugins/MeshSegTestAbortClicker/MeshSegTestAbortClicker.so")
+  add_test(NAME MeshSegParaView-GUIAbort
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGUIAbort.py"
+      "${MESHSEG_PARAVIEW}" "${MESHSEG_PLUGIN_FILE}" "${_meshseg_clicker}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/../../Data" "${CMAKE_BINARY_DIR}/Testing/Temporary/GUI")
+  set_tests_properties(MeshSegParaView-GUIAbort PROPERTIES
+    LABELS "paraview;gui"
+    ENVIRONMENT "${MESHSEG_PRELOAD_ENV}"
+    TIMEOUT 300)
+elseif (MESHSEG_PARAVIEW)
+  meshseg_skipped_test(MeshSegParaView-GUIAbort
+    "the plugin was built without its GUI part (Debian: apt-get install qtbase5-dev qttools5-dev libqt5opengl5-dev libxml2-dev libhdf5-dev libnetcdf-dev libboost-dev)")
+endif ()
+
 # pvserver on a free loopback port, pvpython client (RunWithServer.py starts
 # the server, waits for it to listen, always stops it, and has time limits).
 if (MESHSEG_PVSERVER AND MESHSEG_PVPYTHON)

@@ -1,0 +1,392 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "pqMeshSegAbortBehavior.h"
+
+#include "pqApplicationCore.h"
+#include "pqPipelineSource.h"
+#include "pqProgressManager.h"
+#include "pqServer.h"
+#include "pqServerManagerModel.h"
+#include "vtkAlgorithm.h"
+#include "vtkCommand.h"
+#include "vtkSMSourceProxy.h"
+#include "vtkWeakPointer.h"
+
+#include <QApplication>
+#include <QEvent>
+#include <QThread>
+#include <QTimer>
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+namespace
+{
+// Qt processes pending events at most this often while a filter runs: often
+// enough for a click to feel immediate, rarely enough to cost nothing.
+constexpr qint64 EventInterval = 50; // ms
+
+bool IsMeshSegAlgorithm(vtkSMProxy* proxy)
+{
+  const char* name = proxy ? proxy->GetXMLName() : nullptr;
+  return name && std::strncmp(name, "MeshSeg", 7) == 0;
+}
+
+// Events that must not reach anything but the progress widget while a filter
+// runs: they could start a render, a pipeline update or the end of the
+// application from within the filter's execution.
+bool IsHeldBack(QEvent::Type type)
+{
+  switch (type)
+  {
+    case QEvent::MouseButtonPress:
+    case QEvent::MouseButtonRelease:
+    case QEvent::MouseButtonDblClick:
+    case QEvent::MouseMove:
+    case QEvent::Wheel:
+    case QEvent::KeyPress:
+    case QEvent::KeyRelease:
+    case QEvent::Shortcut:
+    case QEvent::ShortcutOverride:
+    case QEvent::ContextMenu:
+    case QEvent::TouchBegin:
+    case QEvent::TouchUpdate:
+    case QEvent::TouchEnd:
+    case QEvent::TabletPress:
+    case QEvent::TabletMove:
+    case QEvent::TabletRelease:
+    case QEvent::DragEnter:
+    case QEvent::DragMove:
+    case QEvent::Drop:
+    case QEvent::Close:
+      return true;
+    default:
+      return false;
+  }
+}
+}
+
+struct pqMeshSegAbortBehavior::Internals
+{
+  struct Watched
+  {
+    QPointer<pqPipelineSource> Source;
+    vtkWeakPointer<vtkAlgorithm> Algorithm;
+    unsigned long Tags[3] = { 0, 0, 0 };
+  };
+  std::vector<Watched> Sources;
+  // MeshSeg algorithms between their StartEvent and EndEvent (an outer one
+  // may wait for an inner one only through the pipeline: usually one).
+  std::vector<vtkWeakPointer<vtkAlgorithm>> Running;
+  // Algorithms asked to abort during the current execution.
+  std::vector<vtkWeakPointer<vtkAlgorithm>> AbortRequested;
+  // Sources whose last execution was aborted: Apply runs them again.
+  std::vector<QPointer<pqPipelineSource>> Aborted;
+  QPointer<pqProgressManager> ProgressManager;
+  QElapsedTimer SinceEvents;
+  bool Processing = false;
+
+  Watched* Find(vtkObject* algorithm)
+  {
+    for (Watched& w : this->Sources)
+    {
+      if (w.Algorithm == algorithm)
+      {
+        return &w;
+      }
+    }
+    return nullptr;
+  }
+};
+
+//------------------------------------------------------------------------------
+pqMeshSegAbortBehavior::pqMeshSegAbortBehavior(QObject* parent)
+  : Superclass(parent)
+  , Internal(new Internals)
+{
+}
+
+//------------------------------------------------------------------------------
+pqMeshSegAbortBehavior::~pqMeshSegAbortBehavior()
+{
+  this->shutdown();
+}
+
+//------------------------------------------------------------------------------
+void pqMeshSegAbortBehavior::startup()
+{
+  pqApplicationCore* core = pqApplicationCore::instance();
+  if (!core || this->Internal->ProgressManager)
+  {
+    return;
+  }
+  this->Internal->ProgressManager = core->getProgressManager();
+  QObject::connect(this->Internal->ProgressManager, &pqProgressManager::abort, this,
+    &pqMeshSegAbortBehavior::onAbort);
+  pqServerManagerModel* model = core->getServerManagerModel();
+  QObject::connect(
+    model, &pqServerManagerModel::sourceAdded, this, &pqMeshSegAbortBehavior::onSourceAdded);
+  QObject::connect(model, &pqServerManagerModel::preSourceRemoved, this,
+    &pqMeshSegAbortBehavior::onSourceRemoved);
+  // Sources made before the plugin was loaded (a state, a script).
+  for (pqPipelineSource* source : model->findItems<pqPipelineSource*>())
+  {
+    this->onSourceAdded(source);
+  }
+}
+
+//------------------------------------------------------------------------------
+void pqMeshSegAbortBehavior::shutdown()
+{
+  for (Internals::Watched& w : this->Internal->Sources)
+  {
+    if (w.Algorithm)
+    {
+      for (unsigned long tag : w.Tags)
+      {
+        w.Algorithm->RemoveObserver(tag);
+      }
+    }
+  }
+  this->Internal->Sources.clear();
+  this->Internal->Running.clear();
+  if (pqApplicationCore* core = pqApplicationCore::instance())
+  {
+    QObject::disconnect(core->getServerManagerModel(), nullptr, this, nullptr);
+  }
+  if (this->Internal->ProgressManager)
+  {
+    QObject::disconnect(this->Internal->ProgressManager, nullptr, this, nullptr);
+    this->Internal->ProgressManager = nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+void pqMeshSegAbortBehavior::onSourceAdded(pqPipelineSource* source)
+{
+  vtkSMProxy* proxy = source ? source->getProxy() : nullptr;
+  // Only the builtin session has the algorithm in this process.
+  if (!IsMeshSegAlgorithm(proxy) || !source->getServer() || source->getServer()->isRemote())
+  {
+    return;
+  }
+  auto* algorithm = vtkAlgorithm::SafeDownCast(proxy->GetClientSideObject());
+  if (!algorithm || this->Internal->Find(algorithm))
+  {
+    return;
+  }
+  Internals::Watched w;
+  w.Source = source;
+  w.Algorithm = algorithm;
+  w.Tags[0] = algorithm->AddObserver(vtkCommand::StartEvent, this, &pqMeshSegAbortBehavior::OnStart);
+  w.Tags[1] =
+    algorithm->AddObserver(vtkCommand::ProgressEvent, this, &pqMeshSegAbortBehavior::OnProgress);
+  w.Tags[2] = algorithm->AddObserver(vtkCommand::EndEvent, this, &pqMeshSegAbortBehavior::OnEnd);
+  this->Internal->Sources.push_back(w);
+  QObject::connect(source, &pqProxy::modifiedStateChanged, this,
+    &pqMeshSegAbortBehavior::onModifiedStateChanged);
+}
+
+//------------------------------------------------------------------------------
+void pqMeshSegAbortBehavior::onSourceRemoved(pqPipelineSource* source)
+{
+  auto& sources = this->Internal->Sources;
+  for (auto it = sources.begin(); it != sources.end(); ++it)
+  {
+    if (it->Source == source)
+    {
+      if (it->Algorithm)
+      {
+        for (unsigned long tag : it->Tags)
+        {
+          it->Algorithm->RemoveObserver(tag);
+        }
+      }
+      sources.erase(it);
+      break;
+    }
+  }
+  auto& aborted = this->Internal->Aborted;
+  aborted.erase(std::remove(aborted.begin(), aborted.end(), source), aborted.end());
+  QObject::disconnect(source, nullptr, this, nullptr);
+}
+
+//------------------------------------------------------------------------------
+void pqMeshSegAbortBehavior::OnStart(vtkObject* caller, unsigned long, void*)
+{
+  auto* algorithm = vtkAlgorithm::SafeDownCast(caller);
+  if (!algorithm)
+  {
+    return;
+  }
+  this->Internal->Running.emplace_back(algorithm);
+  if (this->Internal->Running.size() == 1)
+  {
+    this->Internal->AbortRequested.clear();
+    this->Internal->SinceEvents.start();
+    if (this->Internal->ProgressManager)
+    {
+      this->Internal->ProgressManager->setEnableAbort(true);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void pqMeshSegAbortBehavior::OnProgress(vtkObject*, unsigned long, void*)
+{
+  Internals& internal = *this->Internal;
+  // Progress of the worker threads, if any, is not the GUI's business; a
+  // nested progress event (from a paint) does not process events again.
+  if (internal.Processing || internal.Running.empty() || !qApp ||
+    QThread::currentThread() != qApp->thread() ||
+    internal.SinceEvents.elapsed() < EventInterval)
+  {
+    return;
+  }
+  internal.Processing = true;
+  // pqProgressManager blocks presses on everything but the progress widget,
+  // also on the top-level window that Qt delivers them to first: eventFilter
+  // does that job instead while events are processed here.
+  const bool blocked = internal.ProgressManager && !internal.ProgressManager->unblockEvents(true);
+  qApp->installEventFilter(this);
+  // No timers (ParaView renders and plays its tests on timers) and no
+  // sockets (a remote connection): paint events, and the clicks on the
+  // abort button that eventFilter lets through.
+  QCoreApplication::processEvents(QEventLoop::ExcludeSocketNotifiers | QEventLoop::X11ExcludeTimers);
+  qApp->removeEventFilter(this);
+  if (blocked && internal.ProgressManager)
+  {
+    internal.ProgressManager->unblockEvents(false);
+  }
+  internal.Processing = false;
+  internal.SinceEvents.start();
+}
+
+//------------------------------------------------------------------------------
+void pqMeshSegAbortBehavior::OnEnd(vtkObject* caller, unsigned long, void*)
+{
+  Internals& internal = *this->Internal;
+  auto it = std::find(internal.Running.begin(), internal.Running.end(), caller);
+  if (it == internal.Running.end())
+  {
+    return;
+  }
+  internal.Running.erase(it);
+  auto* algorithm = vtkAlgorithm::SafeDownCast(caller);
+  if (algorithm && algorithm->GetAbortExecute() &&
+    std::find(internal.AbortRequested.begin(), internal.AbortRequested.end(), caller) !=
+      internal.AbortRequested.end())
+  {
+    this->MarkAborted(algorithm);
+    // The VTK of ParaView 5.11 (9.2.20230111) no longer clears the flag when
+    // an algorithm starts executing: left set, every later run would stop at
+    // once.
+    algorithm->SetAbortExecute(0);
+  }
+  if (internal.Running.empty() && internal.ProgressManager)
+  {
+    internal.ProgressManager->setEnableAbort(false);
+  }
+}
+
+//------------------------------------------------------------------------------
+void pqMeshSegAbortBehavior::MarkAborted(vtkObject* algorithm)
+{
+  Internals::Watched* w = this->Internal->Find(algorithm);
+  if (!w || !w->Source)
+  {
+    return;
+  }
+  QPointer<pqPipelineSource> source = w->Source;
+  if (std::find(this->Internal->Aborted.begin(), this->Internal->Aborted.end(), source) ==
+    this->Internal->Aborted.end())
+  {
+    this->Internal->Aborted.push_back(source);
+  }
+  // Once the update that ran the filter is over (the properties panel marks
+  // what it applied as unmodified at its end): Apply is highlighted again.
+  QTimer::singleShot(0, this, [source]() {
+    if (source)
+    {
+      source->setModifiedState(pqProxy::MODIFIED);
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+void pqMeshSegAbortBehavior::onModifiedStateChanged(pqServerManagerModelItem* item)
+{
+  auto* source = qobject_cast<pqPipelineSource*>(item);
+  auto& aborted = this->Internal->Aborted;
+  auto it = std::find(aborted.begin(), aborted.end(), source);
+  if (!source || it == aborted.end() || source->modifiedState() != pqProxy::UNMODIFIED)
+  {
+    return;
+  }
+  // Applied (Apply, or a property set from Python and updated): the output of
+  // the aborted run is out of date, so that the coming update runs the filter
+  // again even when no property changed. Done only now so that a render or
+  // a change of another display in between does not restart it.
+  aborted.erase(it);
+  vtkSMProxy* proxy = source->getProxy();
+  if (auto* algorithm = vtkAlgorithm::SafeDownCast(proxy->GetClientSideObject()))
+  {
+    algorithm->Modified();
+  }
+  proxy->MarkDirty(proxy);
+}
+
+//------------------------------------------------------------------------------
+void pqMeshSegAbortBehavior::onAbort()
+{
+  // The button is enabled only while a MeshSeg algorithm runs; an abort of
+  // something else (another plugin enabling the button) is not ours.
+  for (const auto& algorithm : this->Internal->Running)
+  {
+    if (algorithm)
+    {
+      algorithm->SetAbortExecute(1);
+      this->Internal->AbortRequested.push_back(algorithm);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool pqMeshSegAbortBehavior::IsDeliverable(QObject* watched) const
+{
+  // Qt hands an input event to the top-level window first, which passes it
+  // on to the widget under the mouse or with the focus: filtered there.
+  if (watched && watched->isWindowType())
+  {
+    return true;
+  }
+  if (!this->Internal->ProgressManager)
+  {
+    return false;
+  }
+  // The progress widget and its abort button (pqStatusBar adds both), also
+  // when Qt delivers to a child or to the widget's window handle.
+  for (const QPointer<QObject>& allowed : this->Internal->ProgressManager->nonBlockableObjects())
+  {
+    for (QObject* o = watched; o; o = o->parent())
+    {
+      if (o == allowed)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool pqMeshSegAbortBehavior::eventFilter(QObject* watched, QEvent* event)
+{
+  if (this->Internal->Processing && IsHeldBack(event->type()) && !this->IsDeliverable(watched))
+  {
+    // A close event left accepted would close the window all the same.
+    event->ignore();
+    return true;
+  }
+  return this->Superclass::eventFilter(watched, event);
+}

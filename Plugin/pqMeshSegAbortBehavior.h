@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file pqMeshSegAbortBehavior.h
+ * @brief The abort button of ParaView's status bar for MeshSeg filters (the
+ * plugin's GUI part, built only for the Qt client).
+ *
+ * ParaView 5.11 keeps the abort button of its progress widget disabled (no
+ * part of it calls pqProgressManager::setEnableAbort(true)) and does not run
+ * the Qt event loop while a filter executes in the builtin session
+ * (pqProgressManager::setProgress only emits progress(); the widget only
+ * repaints), so a click would not be seen before the filter ends. While a
+ * MeshSeg algorithm of the builtin session executes, this behaviour
+ *  - enables the abort button (pqProgressManager::setEnableAbort);
+ *  - on the algorithm's progress events, at most every 50 ms, lets Qt process
+ *    pending events: paint events, and the mouse and key events of the
+ *    progress widget and its abort button. Every other user input (the
+ *    render view, menus, the properties panel, closing the window) and
+ *    timers are held back, so nothing else can start a pipeline update or
+ *    a render in the middle of the execution;
+ *  - on pqProgressManager::abort() (the button's signal), calls
+ *    SetAbortExecute(1) on the running MeshSeg algorithms. The filters poll it
+ *    in their progress callback and end with an empty output.
+ * After an abort the source is shown as modified (Apply highlighted): Apply
+ * runs it again, and nothing else does (a render does not restart it).
+ *
+ * Sources of a remote server are left alone: their algorithms run in
+ * pvserver, where ParaView 5.11 gives no way to interrupt them.
+ */
+#ifndef pqMeshSegAbortBehavior_h
+#define pqMeshSegAbortBehavior_h
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QPointer>
+
+#include <memory>
+
+class pqPipelineSource;
+class pqServerManagerModelItem;
+class vtkObject;
+
+class pqMeshSegAbortBehavior : public QObject
+{
+  Q_OBJECT
+  typedef QObject Superclass;
+
+public:
+  pqMeshSegAbortBehavior(QObject* parent = nullptr);
+  ~pqMeshSegAbortBehavior() override;
+
+  //@{
+  /**
+   * Called by the plugin's auto-start interface when the client loads the
+   * plugin and when it quits.
+   */
+  void startup();
+  void shutdown();
+  //@}
+
+  /**
+   * Holds back the events that must not be delivered while a filter runs
+   * (installed on the application only around processEvents()).
+   */
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+private Q_SLOTS:
+  void onSourceAdded(pqPipelineSource* source);
+  void onSourceRemoved(pqPipelineSource* source);
+  void onAbort();
+  void onModifiedStateChanged(pqServerManagerModelItem* item);
+
+private:
+  void OnStart(vtkObject* caller, unsigned long event, void* data);
+  void OnProgress(vtkObject* caller, unsigned long event, void* data);
+  void OnEnd(vtkObject* caller, unsigned long event, void* data);
+  void MarkAborted(vtkObject* algorithm);
+  bool IsDeliverable(QObject* watched) const;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+
+  Q_DISABLE_COPY(pqMeshSegAbortBehavior)
+};
+
+#endif

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file pqMeshSegTestAbortClicker.h
+ * @brief Test helper (Testing/ParaView/TestGUIAbort.py): presses the abort
+ * button of ParaView's status bar while a MeshSeg filter runs.
+ *
+ * With MESHSEG_TEST_ABORT_AT=<percent> in the environment, the first time the
+ * progress manager reports the progress of a MeshSeg algorithm at or above
+ * that percentage, it posts a left-button press and release at the centre of
+ * the abort button to the main window, as the window system delivers a
+ * click: Qt passes them on to the button only if the button is enabled and
+ * only when events are processed during the execution. Every step is written
+ * to the file MESHSEG_TEST_ABORT_LOG (one line each: "enable-abort 0|1",
+ * "click <message> <percent> enabled=0|1", "no-button").
+ */
+#ifndef pqMeshSegTestAbortClicker_h
+#define pqMeshSegTestAbortClicker_h
+
+#include <QObject>
+#include <QString>
+
+class pqMeshSegTestAbortClicker : public QObject
+{
+  Q_OBJECT
+  typedef QObject Superclass;
+
+public:
+  pqMeshSegTestAbortClicker(QObject* parent = nullptr);
+  ~pqMeshSegTestAbortClicker() override;
+
+  void startup();
+  void shutdown();
+
+private Q_SLOTS:
+  void onProgress(const QString& message, int percent);
+  void onEnableAbort(bool enabled);
+
+private:
+  void Log(const QString& line) const;
+
+  int AbortAt = -1;
+  QString LogFile;
+
+  Q_DISABLE_COPY(pqMeshSegTestAbortClicker)
+};
+
+#endif
