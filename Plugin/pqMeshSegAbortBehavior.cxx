@@ -293,23 +293,38 @@ void pqMeshSegAbortBehavior::OnEnd(vtkObject* caller, unsigned long, void*)
 void pqMeshSegAbortBehavior::MarkAborted(vtkObject* algorithm)
 {
   Internals::Watched* w = this->Internal->Find(algorithm);
-  if (!w || !w->Source)
+  if (w && w->Source)
   {
-    return;
+    this->ScheduleMarkModified(w->Source);
   }
-  QPointer<pqPipelineSource> source = w->Source;
-  if (std::find(this->Internal->Aborted.begin(), this->Internal->Aborted.end(), source) ==
-    this->Internal->Aborted.end())
-  {
-    this->Internal->Aborted.push_back(source);
-  }
-  // Once the update that ran the filter is over (the properties panel marks
-  // what it applied as unmodified at its end): Apply is highlighted again.
-  QTimer::singleShot(0, this, [source]() {
-    if (source)
+}
+
+//------------------------------------------------------------------------------
+void pqMeshSegAbortBehavior::ScheduleMarkModified(pqPipelineSource* source)
+{
+  // Only once the Apply (or update) that ran the filter is over: it marks
+  // the source unmodified at its end, which must not count as the next
+  // Apply. A timer (not a queued call: those are delivered by the event
+  // processing during an execution, timers are not) fires from the main
+  // event loop.
+  QPointer<pqPipelineSource> pointer = source;
+  QTimer::singleShot(1, this, [this, pointer]() {
+    if (!pointer)
     {
-      source->setModifiedState(pqProxy::MODIFIED);
+      return;
     }
+    if (!this->Internal->Running.empty())
+    {
+      this->ScheduleMarkModified(pointer);
+      return;
+    }
+    auto& aborted = this->Internal->Aborted;
+    if (std::find(aborted.begin(), aborted.end(), pointer) == aborted.end())
+    {
+      aborted.push_back(pointer);
+    }
+    // Apply highlighted: the output is that of an aborted run.
+    pointer->setModifiedState(pqProxy::MODIFIED);
   });
 }
 
@@ -323,10 +338,10 @@ void pqMeshSegAbortBehavior::onModifiedStateChanged(pqServerManagerModelItem* it
   {
     return;
   }
-  // Applied (Apply, or a property set from Python and updated): the output of
-  // the aborted run is out of date, so that the coming update runs the filter
-  // again even when no property changed. Done only now so that a render or
-  // a change of another display in between does not restart it.
+  // Applied (Apply, or Reset): the output of the aborted run is out of date,
+  // so that the update that follows runs the filter again even when no
+  // property changed. Done only now so that a render or a change of another
+  // display in between does not restart it.
   aborted.erase(it);
   vtkSMProxy* proxy = source->getProxy();
   if (auto* algorithm = vtkAlgorithm::SafeDownCast(proxy->GetClientSideObject()))

@@ -21,7 +21,13 @@
  *    SetAbortExecute(1) on the running MeshSeg algorithms. The filters poll it
  *    in their progress callback and end with an empty output.
  * After an abort the source is shown as modified (Apply highlighted): Apply
- * runs it again, and nothing else does (a render does not restart it).
+ * (or Reset) runs it again, and nothing else does: a render or a change of
+ * another display does not restart it. Changing one of its properties and
+ * updating (paraview.simple) runs it again as usual.
+ *
+ * The VTK of ParaView 5.11 (9.2.20230111) does not clear an algorithm's
+ * AbortExecute flag when it starts executing again: this behaviour clears
+ * the flag it set once the aborted run has ended.
  *
  * Sources of a remote server are left alone: their algorithms run in
  * pvserver, where ParaView 5.11 gives no way to interrupt them.
@@ -74,6 +80,7 @@ private:
   void OnProgress(vtkObject* caller, unsigned long event, void* data);
   void OnEnd(vtkObject* caller, unsigned long event, void* data);
   void MarkAborted(vtkObject* algorithm);
+  void ScheduleMarkModified(pqPipelineSource* source);
   bool IsDeliverable(QObject* watched) const;
 
   struct Internals;
