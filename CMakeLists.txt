@@ -106,16 +106,56 @@ endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${_meshseg_vtk_components}
   OPTIONAL_COMPONENTS ${_meshseg_vtk_optional})
 message(STATUS "MeshSeg: VTK ${VTK_VERSION} from ${VTK_DIR}")
-# Whether the plugin gets its GUI part (Plugin/CMakeLists.txt).
+# Whether the plugin gets its GUI part (Plugin/CMakeLists.txt): only when
+# every target that ParaView::pqComponents links, directly or not, exists (a
+# missing package leaves a name like hdf5::hdf5 undefined, and CMake would
+# fail to generate).
+function (meshseg_missing_link_targets target out)
+  set(_todo "${target}")
+  set(_seen)
+  set(_missing)
+  while (_todo)
+    list(POP_FRONT _todo _t)
+    if (_t IN_LIST _seen)
+      continue ()
+    endif ()
+    list(APPEND _seen "${_t}")
+    if (NOT TARGET "${_t}")
+      list(APPEND _missing "${_t}")
+      continue ()
+    endif ()
+    # What users link, and what the linker needs for a shared library's own
+    # dependencies (Debian's packages are built in the Debug configuration).
+    set(_links)
+    foreach (_p IN ITEMS INTERFACE_LINK_LIBRARIES IMPORTED_LINK_DEPENDENT_LIBRARIES
+        IMPORTED_LINK_DEPENDENT_LIBRARIES_DEBUG IMPORTED_LINK_DEPENDENT_LIBRARIES_RELEASE)
+      get_target_property(_v "${_t}" "${_p}")
+      if (_v)
+        list(APPEND _links ${_v})
+      endif ()
+    endforeach ()
+    foreach (_l IN LISTS _links)
+      # Targets only (A::B, also as $<LINK_ONLY:A::B>; not library paths).
+      if (_l MATCHES "^\\$<LINK_ONLY:(.*)>$")
+        set(_l "${CMAKE_MATCH_1}")
+      endif ()
+      if (_l MATCHES "^[A-Za-z0-9_.+-]+::[A-Za-z0-9_.+-]+$")
+        list(APPEND _todo "${_l}")
+      endif ()
+    endforeach ()
+  endwhile ()
+  set("${out}" "${_missing}" PARENT_SCOPE)
+endfunction ()
 set(MESHSEG_PARAVIEW_GUI OFF)
 if (_meshseg_vtk_optional)
-  set(MESHSEG_PARAVIEW_GUI ON)
-  foreach (_meshseg_component IN LISTS _meshseg_gui_vtk_components)
-    if (NOT VTK_${_meshseg_component}_FOUND)
-      set(MESHSEG_PARAVIEW_GUI OFF)
-    endif ()
-  endforeach ()
+  meshseg_missing_link_targets(ParaView::pqComponents _meshseg_gui_missing)
+  if (_meshseg_gui_missing)
+    message(STATUS "MeshSeg: targets missing for the plugin's GUI part: ${_meshseg_gui_missing}")
+  else ()
+    set(MESHSEG_PARAVIEW_GUI ON)
+  endif ()
 endif ()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 

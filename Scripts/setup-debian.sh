@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages MeshSeg needs to build, test and run
-# (ParaView 5.11 with its VTK 9.2, Eigen, GoogleTest, Google Benchmark, Xvfb).
+# (ParaView 5.11 with its VTK 9.2, Eigen, GoogleTest, Google Benchmark, Xvfb,
+# Qt 5 for the plugin's GUI part).
 # Uses sudo when not run as root. Does nothing when all are installed.
 set -euo pipefail
 
@@ -15,6 +16,9 @@ packages=(
   libglu1-mesa-dev libglew-dev libexpat1-dev libfontconfig-dev libfreetype-dev libjpeg-dev
   libjsoncpp-dev liblz4-dev liblzma-dev mpi-default-dev libpng-dev libpython3-dev libtiff-dev
   libutfcpp-dev libx11-dev libxt-dev zlib1g-dev
+  # The plugin's GUI part (abort button): Qt 5, and what the CMake files of
+  # ParaView's pqComponents look for without depending on it:
+  qtbase5-dev qttools5-dev libqt5opengl5-dev libxml2-dev libhdf5-dev libnetcdf-dev libboost-dev
 )
 
 missing=()

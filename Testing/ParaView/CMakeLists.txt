@@ -94,7 +94,7 @@ if (MESHSEG_PARAVIEW AND MESHSEG_PARAVIEW_GUI)
     TIMEOUT 300)
 elseif (MESHSEG_PARAVIEW)
   meshseg_skipped_test(MeshSegParaView-GUIAbort
-    "the plugin was built without its GUI part (Debian: apt-get install qtbase5-dev qttools5-dev libqt5opengl5-dev libxml2-dev libhdf5-dev libnetcdf-dev libboost-dev)")
+    "the plugin was built without its GUI part (see the CMake message MeshSeg: ... GUI part; Debian: bash Scripts/setup-debian.sh)")
 endif ()
 
 # pvserver on a free loopback port, pvpython client (RunWithServer.py starts
