@@ -84,17 +84,28 @@ if (MESHSEG_PARAVIEW AND MESHSEG_PARAVIEW_GUI)
     INSTALL_HEADERS       OFF)
   set(_meshseg_clicker
     "${CMAKE_BINARY_DIR}/lib/paraview-test-plugins/MeshSegTestAbortClicker/MeshSegTestAbortClicker.so")
-  add_test(NAME MeshSegParaView-GUIAbort
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGUIAbort.py"
-      "${MESHSEG_PARAVIEW}" "${MESHSEG_PLUGIN_FILE}" "${_meshseg_clicker}"
-      "${CMAKE_CURRENT_SOURCE_DIR}/../../Data" "${CMAKE_BINARY_DIR}/Testing/Temporary/GUI")
-  set_tests_properties(MeshSegParaView-GUIAbort PROPERTIES
-    LABELS "paraview;gui"
-    ENVIRONMENT "${MESHSEG_PRELOAD_ENV}"
-    TIMEOUT 300)
+  # GUIAbort: paraview.simple in the GUI; GUIAbortApply: the clicks replayed
+  # by ParaView's test player, Apply again after the abort.
+  foreach (_mode IN ITEMS script apply)
+    if (_mode STREQUAL "script")
+      set(_name MeshSegParaView-GUIAbort)
+    else ()
+      set(_name MeshSegParaView-GUIAbortApply)
+    endif ()
+    add_test(NAME ${_name}
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGUIAbort.py" ${_mode}
+        "${MESHSEG_PARAVIEW}" "${MESHSEG_PLUGIN_FILE}" "${_meshseg_clicker}"
+        "${CMAKE_CURRENT_SOURCE_DIR}/../../Data" "${CMAKE_BINARY_DIR}/Testing/Temporary/GUI")
+    set_tests_properties(${_name} PROPERTIES
+      LABELS "paraview;gui"
+      ENVIRONMENT "${MESHSEG_PRELOAD_ENV}"
+      TIMEOUT 300)
+  endforeach ()
 elseif (MESHSEG_PARAVIEW)
-  meshseg_skipped_test(MeshSegParaView-GUIAbort
-    "the plugin was built without its GUI part (see the CMake message MeshSeg: ... GUI part; Debian: bash Scripts/setup-debian.sh)")
+  foreach (_name IN ITEMS MeshSegParaView-GUIAbort MeshSegParaView-GUIAbortApply)
+    meshseg_skipped_test(${_name}
+      "the plugin was built without its GUI part (see the CMake message MeshSeg: ... GUI part; Debian: bash Scripts/setup-debian.sh)")
+  endforeach ()
 endif ()
 
 # pvserver on a free loopback port, pvpython client (RunWithServer.py starts

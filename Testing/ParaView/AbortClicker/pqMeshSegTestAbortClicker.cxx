@@ -28,6 +28,7 @@ void pqMeshSegTestAbortClicker::startup()
   const int at = qEnvironmentVariableIntValue("MESHSEG_TEST_ABORT_AT", &ok);
   this->AbortAt = ok ? at : -1;
   this->LogFile = qEnvironmentVariable("MESHSEG_TEST_ABORT_LOG");
+  this->Clock.start();
   pqProgressManager* progress = pqApplicationCore::instance()->getProgressManager();
   QObject::connect(
     progress, &pqProgressManager::progress, this, &pqMeshSegTestAbortClicker::onProgress);
@@ -51,7 +52,7 @@ void pqMeshSegTestAbortClicker::Log(const QString& line) const
   QFile file(this->LogFile);
   if (file.open(QIODevice::WriteOnly | QIODevice::Append | QIODevice::Text))
   {
-    QTextStream(&file) << line << "\n";
+    QTextStream(&file) << line << " t=" << this->Clock.elapsed() << "\n";
   }
 }
 

@@ -10,12 +10,15 @@
  * the abort button to the main window, as the window system delivers a
  * click: Qt passes them on to the button only if the button is enabled and
  * only when events are processed during the execution. Every step is written
- * to the file MESHSEG_TEST_ABORT_LOG (one line each: "enable-abort 0|1",
- * "click <message> <percent> enabled=0|1", "no-button").
+ * to the file MESHSEG_TEST_ABORT_LOG, one line each, ending with the
+ * milliseconds since the plugin started (" t=<ms>"): "enable-abort 0|1" (the
+ * button enabled or disabled), "click <message> <percent> enabled=0|1",
+ * "no-button".
  */
 #ifndef pqMeshSegTestAbortClicker_h
 #define pqMeshSegTestAbortClicker_h
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 
@@ -40,6 +43,7 @@ private:
 
   int AbortAt = -1;
   QString LogFile;
+  QElapsedTimer Clock;
 
   Q_DISABLE_COPY(pqMeshSegTestAbortClicker)
 };
