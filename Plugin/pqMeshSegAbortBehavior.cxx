@@ -2,12 +2,16 @@
 #include "pqMeshSegAbortBehavior.h"
 
 #include "pqApplicationCore.h"
+#include "pqDataRepresentation.h"
 #include "pqPipelineSource.h"
 #include "pqProgressManager.h"
 #include "pqServer.h"
 #include "pqServerManagerModel.h"
 #include "vtkAlgorithm.h"
 #include "vtkCommand.h"
+#include "vtkDataObject.h"
+#include "vtkPVDataInformation.h"
+#include "vtkSMPVRepresentationProxy.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkWeakPointer.h"
 
@@ -66,6 +70,50 @@ bool IsHeldBack(QEvent::Type type)
 }
 }
 
+namespace
+{
+// Displays made while the output was that of an aborted run (empty) got no
+// colour array: colour them as a first Apply does (segments by SegmentId,
+// seeds by SeedRole), unless the user already picked one.
+void ColorAsShown(pqPipelineSource* source)
+{
+  if (!source)
+  {
+    return;
+  }
+  const struct
+  {
+    const char* Name;
+    int Association;
+  } arrays[] = { { "SegmentId", vtkDataObject::FIELD_ASSOCIATION_CELLS },
+    { "SeedRole", vtkDataObject::FIELD_ASSOCIATION_POINTS } };
+  for (int port = 0; port < source->getNumberOfOutputPorts(); ++port)
+  {
+    for (pqDataRepresentation* repr : source->getRepresentations(port, nullptr))
+    {
+      vtkSMProxy* proxy = repr ? repr->getProxy() : nullptr;
+      vtkPVDataInformation* info = repr ? repr->getInputDataInformation() : nullptr;
+      if (!proxy || !info || vtkSMPVRepresentationProxy::GetUsingScalarColoring(proxy))
+      {
+        continue;
+      }
+      for (const auto& array : arrays)
+      {
+        if (info->GetArrayInformation(array.Name, array.Association))
+        {
+          vtkSMPVRepresentationProxy::SetScalarColoring(proxy, array.Name,
+            array.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? vtkDataObject::CELL
+                                                                           : vtkDataObject::POINT);
+          proxy->UpdateVTKObjects();
+          repr->renderViewEventually();
+          break;
+        }
+      }
+    }
+  }
+}
+}
+
 struct pqMeshSegAbortBehavior::Internals
 {
   struct Watched
@@ -82,6 +130,8 @@ struct pqMeshSegAbortBehavior::Internals
   std::vector<vtkWeakPointer<vtkAlgorithm>> AbortRequested;
   // Sources whose last execution was aborted: Apply runs them again.
   std::vector<QPointer<pqPipelineSource>> Aborted;
+  // Sources run again after an abort: their displays may need colouring.
+  std::vector<QPointer<pqPipelineSource>> Rerun;
   QPointer<pqProgressManager> ProgressManager;
   QElapsedTimer SinceEvents;
   bool Processing = false;
@@ -283,6 +333,17 @@ void pqMeshSegAbortBehavior::OnEnd(vtkObject* caller, unsigned long, void*)
     // once.
     algorithm->SetAbortExecute(0);
   }
+  else if (Internals::Watched* w = internal.Find(caller))
+  {
+    auto rerun = std::find(internal.Rerun.begin(), internal.Rerun.end(), w->Source);
+    if (rerun != internal.Rerun.end())
+    {
+      internal.Rerun.erase(rerun);
+      // After the Apply has shown the new output.
+      QPointer<pqPipelineSource> source = w->Source;
+      QTimer::singleShot(1, this, [source]() { ColorAsShown(source); });
+    }
+  }
   if (internal.Running.empty() && internal.ProgressManager)
   {
     internal.ProgressManager->setEnableAbort(false);
@@ -343,6 +404,7 @@ void pqMeshSegAbortBehavior::onModifiedStateChanged(pqServerManagerModelItem* it
   // property changed. Done only now so that a render or a change of another
   // display in between does not restart it.
   aborted.erase(it);
+  this->Internal->Rerun.emplace_back(source);
   vtkSMProxy* proxy = source->getProxy();
   if (auto* algorithm = vtkAlgorithm::SafeDownCast(proxy->GetClientSideObject()))
   {

@@ -19,7 +19,8 @@ apply: ParaView's test player replays GUIAbortApply.xml: Apply (the reader of
   the mesh), Filters > Alphabetical > Point Guided Segmentation, Apply (the
   clicker aborts it), Apply again with no change (the button is highlighted
   after an abort): a whole run, and no other run (a render must not restart
-  the aborted filter). The run times come from the clicker's log.
+  the aborted filter); the picture of the view then shows the segments in
+  colour. The run times come from the clicker's log.
 """
 import json
 import os
@@ -161,7 +162,12 @@ elif mode == "apply":
     pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3]
     background = pixels[0]
     covered = (abs(pixels.astype(int) - background.astype(int)).sum(axis=1) > 30).mean()
-    print("picture: %.1f%% of the pixels are not background" % (100 * covered))
-    assert covered > 0.05, covered
+    # Coloured by SegmentId (the displays were made on the aborted, empty
+    # output): saturated pixels, where a solid colour would be grey.
+    rgb = pixels.astype(int)
+    coloured = ((rgb.max(axis=1) - rgb.min(axis=1)) > 60).mean()
+    print("picture: %.1f%% of the pixels are not background, %.1f%% coloured"
+          % (100 * covered, 100 * coloured))
+    assert covered > 0.05 and coloured > 0.3 * covered, (covered, coloured)
 else:
     sys.exit("unknown mode " + mode)
