@@ -258,6 +258,8 @@ void pqMeshSegAbortBehavior::onSourceRemoved(pqPipelineSource* source)
   }
   auto& aborted = this->Internal->Aborted;
   aborted.erase(std::remove(aborted.begin(), aborted.end(), source), aborted.end());
+  auto& rerun = this->Internal->Rerun;
+  rerun.erase(std::remove(rerun.begin(), rerun.end(), source), rerun.end());
   QObject::disconnect(source, nullptr, this, nullptr);
 }
 

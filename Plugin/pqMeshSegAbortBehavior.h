@@ -12,18 +12,20 @@
  * MeshSeg algorithm of the builtin session executes, this behaviour
  *  - enables the abort button (pqProgressManager::setEnableAbort);
  *  - on the algorithm's progress events, at most every 50 ms, lets Qt process
- *    pending events: paint events, and the mouse and key events of the
- *    progress widget and its abort button. Every other user input (the
- *    render view, menus, the properties panel, closing the window) and
- *    timers are held back, so nothing else can start a pipeline update or
- *    a render in the middle of the execution;
+ *    pending events: posted events (queued calls, paints), and the mouse and
+ *    key events of the progress widget and its abort button. Every other
+ *    user input (the render view, menus, the properties panel, closing the
+ *    window) is dropped and timers wait, so that no user action and no timed
+ *    render starts a pipeline update in the middle of the execution;
  *  - on pqProgressManager::abort() (the button's signal), calls
  *    SetAbortExecute(1) on the running MeshSeg algorithms. The filters poll it
  *    in their progress callback and end with an empty output.
  * After an abort the source is shown as modified (Apply highlighted): Apply
  * (or Reset) runs it again, and nothing else does: a render or a change of
  * another display does not restart it. Changing one of its properties and
- * updating (paraview.simple) runs it again as usual.
+ * updating (paraview.simple) runs it again as usual. Displays that Apply made
+ * on the aborted (empty) output get the colouring a first Apply gives
+ * (SegmentId, SeedRole) once the filter has run again.
  *
  * The VTK of ParaView 5.11 (9.2.20230111) does not clear an algorithm's
  * AbortExecute flag when it starts executing again: this behaviour clears
