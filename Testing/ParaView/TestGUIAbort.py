@@ -5,7 +5,7 @@ usage: TestGUIAbort.py script|apply PARAVIEW PLUGIN CLICKER_PLUGIN DATA_DIR OUTP
 
 Both modes load the test plugin MeshSegTestAbortClicker, which posts a mouse
 click on the abort button to the main window once Point Guided Segmentation
-reports MESHSEG_TEST_ABORT_AT percent, and logs when the button is enabled
+(not the reader) reports MESHSEG_TEST_ABORT_AT percent, and logs when the button is enabled
 and disabled (pqMeshSegTestAbortClicker.h). The click only stops the filter
 if the plugin's GUI part enabled the button, let Qt deliver the click during
 the execution and set the algorithm's AbortExecute flag
@@ -42,7 +42,8 @@ for stale in (report_file, log_file, picture):
 
 env = dict(os.environ, MESHSEG_PLUGIN=plugin, MESHSEG_CLICKER_PLUGIN=clicker, MESHSEG_DATA_DIR=data,
            MESHSEG_GUI_OUTPUT=out, MESHSEG_SUBDIVISIONS="2",
-           MESHSEG_TEST_ABORT_AT="5", MESHSEG_TEST_ABORT_LOG=log_file)
+           MESHSEG_TEST_ABORT_AT="5", MESHSEG_TEST_ABORT_TEXT="MeshSegPointGuidedSegmentation",
+           MESHSEG_TEST_ABORT_LOG=log_file)
 
 
 def run_paraview(arguments):

@@ -27,6 +27,7 @@ void pqMeshSegTestAbortClicker::startup()
   bool ok = false;
   const int at = qEnvironmentVariableIntValue("MESHSEG_TEST_ABORT_AT", &ok);
   this->AbortAt = ok ? at : -1;
+  this->Text = qEnvironmentVariable("MESHSEG_TEST_ABORT_TEXT", "MeshSeg");
   this->LogFile = qEnvironmentVariable("MESHSEG_TEST_ABORT_LOG");
   this->Clock.start();
   pqProgressManager* progress = pqApplicationCore::instance()->getProgressManager();
@@ -65,7 +66,7 @@ void pqMeshSegTestAbortClicker::onEnableAbort(bool enabled)
 //------------------------------------------------------------------------------
 void pqMeshSegTestAbortClicker::onProgress(const QString& message, int percent)
 {
-  if (this->AbortAt < 0 || percent < this->AbortAt || !message.startsWith("MeshSeg"))
+  if (this->AbortAt < 0 || percent < this->AbortAt || !message.startsWith(this->Text))
   {
     return;
   }

@@ -5,8 +5,9 @@
  * button of ParaView's status bar while a MeshSeg filter runs.
  *
  * With MESHSEG_TEST_ABORT_AT=<percent> in the environment, the first time the
- * progress manager reports the progress of a MeshSeg algorithm at or above
- * that percentage, it posts a left-button press and release at the centre of
+ * progress manager reports a progress whose text starts with
+ * MESHSEG_TEST_ABORT_TEXT (default "MeshSeg": any MeshSeg algorithm) at or
+ * above that percentage, it posts a left-button press and release at the centre of
  * the abort button to the main window, as the window system delivers a
  * click: Qt passes them on to the button only if the button is enabled and
  * only when events are processed during the execution. Every step is written
@@ -42,6 +43,7 @@ private:
   void Log(const QString& line) const;
 
   int AbortAt = -1;
+  QString Text;
   QString LogFile;
   QElapsedTimer Clock;
 
