@@ -16,8 +16,9 @@
  *   one component (labels such as SegmentId), the value covering most of its
  *   area, for other arrays the value of its first triangle;
  * - a removed degenerate face takes the values of the face it repeats, else
- *   of a face at one of its points; vertex and line cells (which are not
- *   surface) get -1 in integer arrays and NaN in real ones;
+ *   of a face at one of its points, else of a face at the point nearest to
+ *   it; vertex and line cells (which are not surface) get -1 in integer
+ *   arrays and NaN in real ones;
  * - point ids in the outputs (field array SeedPointIds, point array
  *   vtkOriginalPointIds of a second output) are input point ids.
  * A mesh that needs none of this (triangles only, nothing to merge or

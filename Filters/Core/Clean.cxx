@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -248,6 +249,70 @@ CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOption
         r.FaceToClean[static_cast<std::size_t>(f)] = c;
         break;
       }
+    }
+  }
+
+  // Removed faces away from every clean face (a stray sliver, a cluster of
+  // degenerate faces) take the face at the clean vertex nearest to their
+  // first point, so that every face gets results. Vertices with a face are
+  // sorted by x and searched outwards from the query's x until the gap in x
+  // exceeds the best distance.
+  std::vector<Index> stray;
+  for (Index f = 0; f < nf; ++f)
+  {
+    if (r.FaceToClean[static_cast<std::size_t>(f)] < 0)
+    {
+      stray.push_back(f);
+    }
+  }
+  if (!stray.empty() && ncf > 0)
+  {
+    std::vector<Index> byX;
+    for (Index c = 0; c < ncv; ++c)
+    {
+      if (firstFace[static_cast<std::size_t>(c)] >= 0)
+      {
+        byX.push_back(c);
+      }
+    }
+    std::sort(byX.begin(), byX.end(), [&r](Index a, Index b) {
+      return r.V(a, 0) != r.V(b, 0) ? r.V(a, 0) < r.V(b, 0) : a < b;
+    });
+    for (Index f : stray)
+    {
+      const Eigen::RowVector3d q = r.V.row(faces[static_cast<std::size_t>(f)][0]);
+      const auto mid = std::lower_bound(byX.begin(), byX.end(), q(0),
+        [&r](Index c, double x) { return r.V(c, 0) < x; });
+      double best = std::numeric_limits<double>::infinity();
+      Index nearest = -1;
+      auto consider = [&](Index c) {
+        const double d = (r.V.row(c) - q).squaredNorm();
+        if (d < best || (d == best && c < nearest))
+        {
+          best = d;
+          nearest = c;
+        }
+      };
+      for (auto it = mid; it != byX.end(); ++it)
+      {
+        const double dx = r.V(*it, 0) - q(0);
+        if (dx * dx > best)
+        {
+          break;
+        }
+        consider(*it);
+      }
+      for (auto it = mid; it != byX.begin();)
+      {
+        --it;
+        const double dx = q(0) - r.V(*it, 0);
+        if (dx * dx > best)
+        {
+          break;
+        }
+        consider(*it);
+      }
+      r.FaceToClean[static_cast<std::size_t>(f)] = firstFace[static_cast<std::size_t>(nearest)];
     }
   }
   return r;

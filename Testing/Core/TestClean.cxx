@@ -169,3 +169,37 @@ TEST(Clean, AllFacesDegenerate)
   EXPECT_EQ(r.RepeatedVertexFaces, 2);
   EXPECT_EQ(r.FaceToClean[0], -1);
 }
+
+TEST(Clean, StrayDegenerateFacesTakeTheNearestFace)
+{
+  // A grid, and far to its right a sliver and a face using a point twice,
+  // touching nothing kept: they take the face at the nearest grid vertex.
+  Mesh m = PlanarGrid(3, 3); // x, y in [0, 1]
+  const Index nv = static_cast<Index>(m.V.rows());
+  const Index nf = static_cast<Index>(m.F.rows());
+  m.V.conservativeResize(nv + 3, 3);
+  m.V.row(nv) << 5.0, 0.0, 0.0;
+  m.V.row(nv + 1) << 6.0, 0.0, 0.0;
+  m.V.row(nv + 2) << 7.0, 0.0, 0.0;
+  m.F.conservativeResize(nf + 2, 3);
+  m.F.row(nf) << nv, nv + 1, nv + 2;     // collinear
+  m.F.row(nf + 1) << nv + 1, nv + 1, nv; // a point twice
+  const CleanMeshResult r = CleanMesh(m.V, m.F);
+  ASSERT_EQ(r.RemovedFaces(), 2);
+  // The grid vertex nearest to (5, 0, 0) and (6, 0, 0) is (1, 0, 0).
+  Index corner = -1;
+  for (Index c = 0; c < r.V.rows(); ++c)
+  {
+    if (r.V(c, 0) == 1.0 && r.V(c, 1) == 0.0)
+    {
+      corner = c;
+    }
+  }
+  ASSERT_GE(corner, 0);
+  for (Index f : { nf, nf + 1 })
+  {
+    const Index c = r.FaceToClean[f];
+    ASSERT_GE(c, 0) << "face " << f;
+    EXPECT_TRUE(r.F(c, 0) == corner || r.F(c, 1) == corner || r.F(c, 2) == corner) << "face " << f;
+  }
+}

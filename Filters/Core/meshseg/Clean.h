@@ -77,8 +77,9 @@ struct CleanMeshResult
   std::vector<Index> CleanToPoint;
   /// #input faces: the clean face of each kept input face; for a removed
   /// face, a clean face to take its results from (the kept face it repeats,
-  /// else the first clean face at one of its vertices), or -1 when it
-  /// touches no clean face.
+  /// else the first clean face at one of its vertices, else the first face
+  /// at the clean vertex nearest to its first point). -1 only when no face
+  /// is left at all.
   std::vector<Index> FaceToClean;
   /// #clean faces: the input face each clean face is.
   std::vector<Index> CleanToFace;

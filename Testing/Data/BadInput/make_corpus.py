@@ -166,6 +166,10 @@ def main():
         fin_pts += [(math.cos(a), math.sin(a), 0), (math.cos(a), math.sin(a), 1)]
         p, q = 2 + 2 * k, 3 + 2 * k
         fin_faces += [(0, p, q), (0, q, 1)]
+    far = len(sp)
+    add("stray_degenerate_faces", off(list(sp) + [(5.0, 0, 0), (6.0, 0, 0), (7.0, 0, 0)],
+                                      sf + [(far, far + 1, far + 2), (far + 1, far + 1, far)]), "ok",
+        note="the sphere and, away from it, a collinear face and a face using a point twice")
     add("nonmanifold_edge", off(fin_pts, fin_faces), "ok", note="three fins share one edge")
     # A non-manifold vertex: two cones touching at their apex.
     c1p, c1f = cone((0, 0, 0), 1.0)
