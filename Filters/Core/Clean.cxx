@@ -287,7 +287,9 @@ CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOption
       Index nearest = -1;
       auto consider = [&](Index c) {
         const double d = (r.V.row(c) - q).squaredNorm();
-        if (d < best || (d == best && c < nearest))
+        // (nearest < 0: distances can overflow to infinity on huge
+        // coordinates; the first candidate is then taken.)
+        if (nearest < 0 || d < best || (d == best && c < nearest))
         {
           best = d;
           nearest = c;
