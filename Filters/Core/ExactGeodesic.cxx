@@ -465,7 +465,7 @@ void ExactGeodesicSolver::Compute(const std::vector<Index>& sources, double maxD
   Heap.clear();
   Reached = 0;
   WindowsCreated = PeakWindows = LiveWindows = 0;
-  Budget = static_cast<std::int64_t>(std::min(4e18, Opts.windowBudgetPerFace * NF + 1e6));
+  Budget = static_cast<std::int64_t>(std::min(4e18, Opts.windowBudgetPerFace * NF + 1e5));
 
   for (size_t i = 0; i < sources.size(); ++i)
   {

@@ -59,8 +59,10 @@
  *  - intersection parameters are clamped to the edges, source images are
  *    clamped to the correct side of each edge;
  *  - as a last resort, a query that creates more than
- *    Options::windowBudgetPerFace * #F + 10^6 windows stops with
- *    meshseg::Error rather than run away (never observed on valid meshes).
+ *    Options::windowBudgetPerFace * #F + 10^5 windows stops with
+ *    meshseg::Error rather than run away (never observed on valid meshes:
+ *    on the 38 benchmark meshes, three sources each, a query creates at most
+ *    90 windows per face, 110 times less than the default budget).
  *
  * Nearest source: every window carries the index of the source it comes from;
  * ties in vertex distance (exactly equal values) go to the smaller index.
@@ -94,8 +96,10 @@ struct ExactGeodesicOptions
   double degenerateTolerance = 1e-12;
   /// Windows narrower than this * edge length are dropped. Default 1e-12.
   double minWindowWidth = 1e-12;
-  /// Safety budget of windows per face and query (see file doc). Default 1e5.
-  double windowBudgetPerFace = 1e5;
+  /// Safety budget of windows per face and query (see file doc). Default
+  /// 1e4. (It was 1e5: a fuzzed 12-vertex spike then kept the solver busy
+  /// for 2 s before the error.)
+  double windowBudgetPerFace = 1e4;
 };
 
 /**
