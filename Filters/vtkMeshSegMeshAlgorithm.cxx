@@ -79,7 +79,8 @@ bool IsLabelArray(vtkAbstractArray* array)
     data->GetDataType() != VTK_DOUBLE;
 }
 
-/// Gives `array` the name's active-attribute status of `from` in `to`.
+/// Makes the active scalars of `to` the array of the same name as the
+/// active scalars of `from` (none when `from` has none).
 void CopyActiveScalars(vtkDataSetAttributes* from, vtkDataSetAttributes* to)
 {
   vtkDataArray* scalars = from->GetScalars();
