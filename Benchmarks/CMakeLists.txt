@@ -17,9 +17,10 @@ target_link_libraries(MeshSegBenchGeometry PRIVATE
 target_compile_definitions(MeshSegBenchGeometry PRIVATE "MESHSEG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 # Measurement programs (plain main): MeasureSeeds (seed counts, Sampled vs
-# All, Heat vs Exact) and EvaluatePSB (the core pipeline's 1 - Rand index on
-# the benchmark subset, per category, several configurations).
-foreach (_m IN ITEMS MeasureSeeds EvaluatePSB)
+# All, Heat vs Exact), EvaluatePSB (the core pipeline's 1 - Rand index on
+# the benchmark subset, per category, several configurations) and
+# MeasureHeatAccuracy (heat against exact geodesics on every model).
+foreach (_m IN ITEMS MeasureSeeds EvaluatePSB MeasureHeatAccuracy)
   add_executable(MeshSeg${_m} ${_m}.cxx)
   target_link_libraries(MeshSeg${_m} PRIVATE MeshSegCore)
   target_include_directories(MeshSeg${_m} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Testing/Core")

@@ -477,26 +477,18 @@ TEST(Geodesic, InterfaceAgreesWithSolvers)
 
 TEST(ExactGeodesic, BenchmarkMeshes)
 {
+  // Four models spread over the categories (a fixed list: the data folder
+  // grows; these are the ones the test picked from the first 38).
   const std::string dir = SharedDataDir() + "/data/psb/off";
   DIR* dp = opendir(dir.c_str());
   if (!dp)
   {
     GTEST_SKIP() << "shared data not found at " << dir << " (set MESHSEG_SHARED_DIR)";
   }
-  std::vector<std::string> names;
-  while (dirent* e = readdir(dp))
-  {
-    const std::string n = e->d_name;
-    if (n.size() > 4 && n.substr(n.size() - 4) == ".off")
-    {
-      names.push_back(n);
-    }
-  }
   closedir(dp);
-  std::sort(names.begin(), names.end());
-  ASSERT_FALSE(names.empty());
+  const std::vector<std::string> names = { "1.off", "182.off", "281.off", "381.off" };
   int tested = 0;
-  for (size_t i = 0; i < names.size() && tested < 4; i += names.size() / 4 + 1)
+  for (size_t i = 0; i < names.size(); ++i)
   {
     Mesh m;
     ASSERT_TRUE(LoadOFF(dir + "/" + names[i], m)) << names[i];
@@ -529,5 +521,5 @@ TEST(ExactGeodesic, BenchmarkMeshes)
     }
     ++tested;
   }
-  EXPECT_GT(tested, 0);
+  EXPECT_EQ(tested, 4);
 }

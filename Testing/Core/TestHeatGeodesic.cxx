@@ -7,6 +7,7 @@
 #include "meshseg/IntrinsicDelaunay.h"
 #include "meshseg/Topology.h"
 
+#include "HeatAccuracy.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
@@ -849,65 +850,30 @@ TEST(HeatGeodesic, DegenerateFacesAreHandled)
 //------------------------------------------------------------------------------
 TEST(HeatGeodesic, BenchmarkMeshesAgainstExactGeodesics)
 {
+  // The 38 models the 3% bound was set on (SlowTestModelIds); the figures of
+  // every model of the data folder come from Benchmarks/MeasureHeatAccuracy.
   const std::string dir = meshseg::testing::SharedDataDir() + "/data/psb/off";
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
   {
     GTEST_SKIP() << "PSB meshes not found in " << dir << " (set MESHSEG_SHARED_DIR)";
   }
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
-  {
-    if (entry.path().extension() == ".off")
-    {
-      files.push_back(entry.path().string());
-    }
-  }
-  std::sort(files.begin(), files.end());
-  ASSERT_FALSE(files.empty());
-  // Sources: vertices 0 and #V/2. Vertices closer to the source than 1% of
-  // the largest exact distance are excluded (relative errors there measure
-  // the O(h) smoothing at the source, not the method's accuracy).
   std::printf("%-8s %8s %7s %7s %10s %10s\n", "mesh", "faces", "flips", "added", "mean rel", "no iDT");
   double sum = 0.0;
-  for (const std::string& file : files)
+  int meshes = 0;
+  for (const std::string& id : meshseg::testing::SlowTestModelIds())
   {
     Mesh m;
-    ASSERT_TRUE(meshseg::testing::LoadOFF(file, m)) << file;
-    const meshseg::TriMeshTopology topology(m.V, m.F);
-    meshseg::ExactGeodesicSolver exact(topology, m.V);
-    HeatGeodesicSolver heat(m.V, m.F);
-    HeatGeodesicOptions plainOpts;
-    plainOpts.intrinsicDelaunay = false;
-    plainOpts.refineLongEdges = 0.0;
-    HeatGeodesicSolver plain(m.V, m.F, plainOpts);
-    const std::vector<Index> sources = { 0, static_cast<Index>(m.V.rows()) / 2 };
-    double err = 0.0, errPlain = 0.0;
-    for (Index s : sources)
-    {
-      std::vector<double> de, dh, dp;
-      exact.Compute({ s }, std::numeric_limits<double>::infinity(), de);
-      heat.Compute({ s }, dh);
-      plain.Compute({ s }, dp);
-      double dmax = 0.0;
-      for (double x : de)
-      {
-        if (std::isfinite(x))
-        {
-          dmax = std::max(dmax, x);
-        }
-      }
-      auto ref = [&](Index i) { return std::isfinite(de[i]) ? de[i] : 0.0; };
-      err += MeanRelativeError(dh, static_cast<Index>(m.V.rows()), ref, 0.01 * dmax) / sources.size();
-      errPlain += MeanRelativeError(dp, static_cast<Index>(m.V.rows()), ref, 0.01 * dmax) / sources.size();
-    }
-    const std::string name = std::filesystem::path(file).stem().string();
-    std::printf("%-8s %8d %7d %7d %10.4f %10.4f\n", name.c_str(), static_cast<int>(m.F.rows()),
-      static_cast<int>(heat.NumberOfFlips()), static_cast<int>(heat.NumberOfAddedVertices()), err, errPlain);
-    EXPECT_LT(err, 0.03) << name;
-    sum += err;
+    ASSERT_TRUE(meshseg::testing::LoadOFF(dir + "/" + id + ".off", m)) << id;
+    const meshseg::testing::HeatAccuracy a = meshseg::testing::MeasureHeatAccuracy(m);
+    std::printf("%-8s %8d %7d %7d %10.4f %10.4f\n", id.c_str(), static_cast<int>(m.F.rows()),
+      static_cast<int>(a.Flips), static_cast<int>(a.AddedVertices), a.MeanRelativeError,
+      a.MeanRelativeErrorPlain);
+    EXPECT_LT(a.MeanRelativeError, 0.03) << id;
+    sum += a.MeanRelativeError;
+    ++meshes;
   }
-  const double mean = sum / files.size();
-  std::printf("mean over %d meshes: %.4f\n", static_cast<int>(files.size()), mean);
+  const double mean = sum / meshes;
+  std::printf("mean over %d meshes: %.4f\n", meshes, mean);
   EXPECT_LT(mean, 0.02);
 }

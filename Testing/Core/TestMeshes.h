@@ -547,6 +547,29 @@ inline std::string SharedDataDir()
 #endif
 }
 
+/**
+ * Ids of the benchmark models that the slow tests (exact geodesics, heat
+ * against exact, curvature) loop over: ids 1 and 2 of each of the 19
+ * categories, the 38 models the data folder first held and on which those
+ * tests' bounds were set. A fixed list, so that the tests' time does not grow
+ * with the data folder (Benchmarks/MeasureHeatAccuracy.cxx measures every
+ * model of the folder).
+ */
+inline std::vector<std::string> SlowTestModelIds()
+{
+  std::vector<std::string> ids;
+  for (int first = 1; first <= 381; first += 20)
+  {
+    if (first == 261)
+    {
+      continue; // 261-280 (Spring) is not in the benchmark
+    }
+    ids.push_back(std::to_string(first));
+    ids.push_back(std::to_string(first + 1));
+  }
+  return ids;
+}
+
 /// Sphere with k smooth spikes of different lengths: a star-shaped radial
 /// function r(u) = 1 + sum_i L_i cos^2(pi/2 theta_i / alpha) (theta_i < alpha,
 /// the angle between u and the direction d_i of arm i) on an icosphere.
