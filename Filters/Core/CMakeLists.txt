@@ -10,15 +10,21 @@ set(meshseg_core_sources
   Clean.cxx
   Curvature.cxx
   DijkstraGeodesic.cxx
+  EdgeCost.cxx
   ExactGeodesic.cxx
+  FaceLabels.cxx
   FeaturePoints.cxx
   Geodesic.cxx
   HeatGeodesic.cxx
   IntrinsicDelaunay.cxx
   Pipeline.cxx
+  RegionGraph.cxx
+  RegionMerging.cxx
+  SegmentAssignment.cxx
   Seeds.cxx
   Segmentation.cxx
   SegmentationMetrics.cxx
+  ShortestPaths.cxx
   Topology.cxx
   Version.cxx)
 

@@ -158,10 +158,10 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
     throw Error("ComputeCurvatures: the point array has " + std::to_string(V.rows()) +
       " vertices but the topology was built for " + std::to_string(nv));
   }
-  if (options.Rings < 1 || options.Rings > 8)
+  if (options.NumberOfRings < 1 || options.NumberOfRings > 8)
   {
-    throw Error("ComputeCurvatures: Rings must be between 1 and 8 (got " +
-      std::to_string(options.Rings) + ")");
+    throw Error("ComputeCurvatures: NumberOfRings must be between 1 and 8 (got " +
+      std::to_string(options.NumberOfRings) + ")");
   }
   if (!V.allFinite())
   {
@@ -248,7 +248,7 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
       }
       nb.Scale = nb.X.empty() ? 0.0 : std::sqrt(s2 / static_cast<double>(nb.X.size()));
     };
-    for (int k = 0; k < options.Rings; ++k)
+    for (int k = 0; k < options.NumberOfRings; ++k)
     {
       addRing();
     }
@@ -259,18 +259,18 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
     if (hasNormal)
     {
       buildNeighbourhood();
-      ok = FitQuadric(nb, options.LinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
+      ok = FitQuadric(nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
       if (!ok)
       {
         // Too few neighbours or a degenerate configuration: widen by one ring.
         addRing();
         buildNeighbourhood();
-        ok = FitQuadric(nb, options.LinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
+        ok = FitQuadric(nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
         if (ok)
         {
           ++res.NumWidened;
         }
-        else if (options.LinearTerms)
+        else if (options.FitLinearTerms)
         {
           // Last resort: trust the vertex normal, fit 3 terms only.
           ok = FitQuadric(nb, false, t1, t2, n, kmin, kmax, dmin, dmax);

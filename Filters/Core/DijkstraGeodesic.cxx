@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshseg/DijkstraGeodesic.h"
 
+#include "meshseg/ShortestPaths.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -57,62 +59,28 @@ void DijkstraGeodesicSolver::Compute(const std::vector<Index>& sources, std::vec
   ValidateGeodesicQuery(sources, nv, maxDistance);
   ReportProgress(progress, 0.0);
   const double inf = std::numeric_limits<double>::infinity();
-  distance.assign(nv, inf);
-  std::vector<Index> label(nv, -1);
-  std::vector<char> done(nv, 0);
-  using Item = std::pair<double, Index>; // (distance, vertex): min-heap
-  std::vector<Item> heap;
-  heap.reserve(static_cast<size_t>(nv) / 4 + sources.size() + 16);
-  const auto later = [](const Item& a, const Item& b) { return a > b; };
+  ShortestPathSearch search(nv, ShortestPathSearch::Labels);
   for (size_t i = 0; i < sources.size(); ++i)
   {
-    const Index s = sources[i];
-    if (label[s] < 0)
-    {
-      distance[s] = 0.0;
-      label[s] = static_cast<Index>(i);
-      heap.emplace_back(0.0, s);
-    }
+    search.AddSource(sources[i], static_cast<Index>(i)); // a repeated source keeps its first index
   }
-  std::make_heap(heap.begin(), heap.end(), later);
   Index settled = 0;
-  while (!heap.empty())
-  {
-    std::pop_heap(heap.begin(), heap.end(), later);
-    const Item top = heap.back();
-    heap.pop_back();
-    const Index v = top.second;
-    if (done[v] || top.first > distance[v])
-    {
-      continue; // stale entry
-    }
-    if (top.first > maxDistance)
-    {
-      break;
-    }
-    done[v] = 1;
-    if ((++settled & 4095) == 0)
-    {
-      ReportProgress(progress, static_cast<double>(settled) / nv);
-    }
-    const double dv = distance[v];
-    for (Index k = Offsets[v]; k < Offsets[v + 1]; ++k)
-    {
-      const Index u = Neighbors[k];
-      if (done[u])
+  search.Run(
+    ArcGraph::FromArrays(Offsets, Neighbors), [this](Index, Index arc) { return Weights[arc]; },
+    [&](Index, const PathCost& cost) {
+      if (cost.Primary > maxDistance)
       {
-        continue;
+        return false;
       }
-      const double du = dv + Weights[k];
-      if (du < distance[u] || (du == distance[u] && label[v] < label[u]))
+      if ((++settled & 4095) == 0)
       {
-        distance[u] = du;
-        label[u] = label[v];
-        heap.emplace_back(du, u);
-        std::push_heap(heap.begin(), heap.end(), later);
+        ReportProgress(progress, static_cast<double>(settled) / nv);
       }
-    }
-  }
+      return true;
+    },
+    ShortestPathTies::SmallerLabel);
+  distance = search.Costs();
+  std::vector<Index> label = search.SourceLabels();
   for (Index v = 0; v < nv; ++v)
   {
     if (!(distance[v] <= maxDistance))

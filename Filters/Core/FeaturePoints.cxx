@@ -3,6 +3,8 @@
 // See meshseg/FeaturePoints.h for the definitions and the choices made.
 #include "meshseg/FeaturePoints.h"
 
+#include "meshseg/ShortestPaths.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -158,41 +160,24 @@ class IncrementalDijkstra
 public:
   explicit IncrementalDijkstra(const TriMeshTopology& topo)
     : Topo(topo)
-    , Distance(static_cast<std::size_t>(topo.NumVertices()), kInf)
+    , Graph(ArcGraph::OneRings(topo))
+    , Search(topo.NumVertices())
   {
   }
   void Add(Index source)
   {
-    using Item = std::pair<double, Index>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-    this->Distance[source] = 0.0;
-    heap.emplace(0.0, source);
-    while (!heap.empty())
-    {
-      const Item top = heap.top();
-      heap.pop();
-      if (top.first > this->Distance[top.second])
-      {
-        continue;
-      }
-      const IndexRange ring = this->Topo.OneRing(top.second);
-      const IndexRange edges = this->Topo.OneRingEdges(top.second);
-      for (Index i = 0; i < ring.size(); ++i)
-      {
-        const double d = top.first + this->Topo.EdgeLength(edges[i]);
-        if (d < this->Distance[ring[i]])
-        {
-          this->Distance[ring[i]] = d;
-          heap.emplace(d, ring[i]);
-        }
-      }
-    }
+    this->Search.AddSource(source);
+    const std::vector<Index>& ringEdges = this->Topo.OneRingEdgeIds();
+    this->Search.Run(
+      this->Graph, [&](Index, Index arc) { return this->Topo.EdgeLength(ringEdges[arc]); },
+      [](Index, const PathCost&) { return true; });
   }
-  const std::vector<double>& Distances() const { return this->Distance; }
+  const std::vector<double>& Distances() const { return this->Search.Costs(); }
 
 private:
   const TriMeshTopology& Topo;
-  std::vector<double> Distance;
+  ArcGraph Graph;
+  ShortestPathSearch Search;
 };
 
 /// Mode Sampled: farthest-point samples, Voronoi-area weights, symmetry.

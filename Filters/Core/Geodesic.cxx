@@ -4,12 +4,7 @@
 #include "meshseg/DijkstraGeodesic.h"
 #include "meshseg/ExactGeodesic.h"
 
-#if __has_include("meshseg/HeatGeodesic.h")
 #include "meshseg/HeatGeodesic.h"
-#define MESHSEG_HAVE_HEAT 1
-#else
-#define MESHSEG_HAVE_HEAT 0
-#endif
 
 #include <algorithm>
 #include <exception>
@@ -24,6 +19,26 @@ GeodesicSolver::GeodesicSolver(
   const Points& points, const Triangles& F, GeodesicMethod method, int threads)
   : Kind(method)
   , V(points)
+  , OwnedTopology(std::make_unique<TriMeshTopology>(points, F))
+  , Topo(OwnedTopology.get())
+{
+  this->Build(F, threads);
+}
+
+GeodesicSolver::GeodesicSolver(const TriMeshTopology& topology, const Points& points,
+  const Triangles& F, GeodesicMethod method, int threads)
+  : Kind(method)
+  , V(points)
+  , Topo(&topology)
+{
+  if (points.rows() != topology.NumVertices())
+  {
+    throw Error("GeodesicSolver: the points do not match the topology");
+  }
+  this->Build(F, threads);
+}
+
+void GeodesicSolver::Build(const Triangles& F, int threads)
 {
   if (threads < 0)
   {
@@ -31,8 +46,7 @@ GeodesicSolver::GeodesicSolver(
       std::to_string(threads));
   }
   this->Threads = ResolveThreadCount(threads);
-  Topo = std::make_unique<TriMeshTopology>(V, F);
-  switch (method)
+  switch (this->Kind)
   {
     case GeodesicMethod::Dijkstra:
       Dijkstra = std::make_unique<DijkstraGeodesicSolver>(*Topo, V);
@@ -41,16 +55,12 @@ GeodesicSolver::GeodesicSolver(
       Exact = std::make_unique<ExactGeodesicSolver>(*Topo, V);
       break;
     case GeodesicMethod::Heat:
-#if MESHSEG_HAVE_HEAT
     {
       HeatGeodesicOptions options;
-      options.threads = this->Threads;
+      options.NumberOfThreads = this->Threads;
       Heat = std::make_unique<HeatGeodesicSolver>(V, F, options);
-    }
-#else
-      throw Error("the heat method is not available in this build");
-#endif
       break;
+    }
     default:
       throw Error("unknown geodesic method");
   }
@@ -73,7 +83,6 @@ void GeodesicSolver::Compute(const std::vector<Index>& sources, std::vector<doub
     Exact->Compute(sources, maxDistance, distance, nearestSource, progress);
     return;
   }
-#if MESHSEG_HAVE_HEAT
   ReportProgress(progress, 0.0);
   Heat->Compute(sources, distance);
   ReportProgress(progress, 0.8);
@@ -184,7 +193,6 @@ void GeodesicSolver::Compute(const std::vector<Index>& sources, std::vector<doub
     *nearestSource = std::move(label);
   }
   ReportProgress(progress, 1.0);
-#endif
 }
 
 void GeodesicSolver::ComputeMany(const std::vector<std::vector<Index>>& sourceSets,
@@ -199,7 +207,6 @@ void GeodesicSolver::ComputeMany(const std::vector<std::vector<Index>>& sourceSe
   }
   const std::size_t n = sourceSets.size();
   ReportProgress(progress, 0.0);
-#if MESHSEG_HAVE_HEAT
   if (Heat)
   {
     // Groups of `Threads` blocks of kBlock sets; the blocks of a group are
@@ -256,7 +263,6 @@ void GeodesicSolver::ComputeMany(const std::vector<std::vector<Index>>& sourceSe
     ReportProgress(progress, 1.0);
     return;
   }
-#endif
   std::vector<double> distance;
   for (std::size_t j = 0; j < n; ++j)
   {

@@ -276,17 +276,17 @@ HeatGeodesicSolver::HeatGeodesicSolver(
   const Points& V, const Triangles& F, const Options& opts, ProgressCallback progress)
   : Opts(opts)
 {
-  if (!std::isfinite(opts.timeStep) || !(opts.timeStep > 0.0))
+  if (!std::isfinite(opts.TimeStep) || !(opts.TimeStep > 0.0))
   {
     throw Error("HeatGeodesicSolver: the time step factor must be a finite number > 0 (got " +
-      std::to_string(opts.timeStep) + ").");
+      std::to_string(opts.TimeStep) + ").");
   }
   ReportProgress(progress, 0.0);
-  if (!(opts.refineLongEdges >= 0.0) || !std::isfinite(opts.refineLongEdges) ||
-    (opts.refineLongEdges > 0.0 && opts.refineLongEdges < 1.0))
+  if (!(opts.RefineLongEdges >= 0.0) || !std::isfinite(opts.RefineLongEdges) ||
+    (opts.RefineLongEdges > 0.0 && opts.RefineLongEdges < 1.0))
   {
-    throw Error("HeatGeodesicSolver: refineLongEdges must be 0 (off) or a finite number >= 1 (got " +
-      std::to_string(opts.refineLongEdges) + ").");
+    throw Error("HeatGeodesicSolver: RefineLongEdges must be 0 (off) or a finite number >= 1 (got " +
+      std::to_string(opts.RefineLongEdges) + ").");
   }
   IntrinsicTriangulation::Validate(V, F);
   this->NV = static_cast<Index>(V.rows());
@@ -297,7 +297,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(
   std::vector<Index> refinedT;
   // Only together with the iDT: the split triangles can be poor, and only
   // the flips repair them (without flips, refinement makes results worse).
-  if (opts.intrinsicDelaunay && opts.refineLongEdges > 0.0 && F.rows() > 0)
+  if (opts.IntrinsicDelaunay && opts.RefineLongEdges > 0.0 && F.rows() > 0)
   {
     // Median over the face edges (interior edges counted twice: immaterial).
     std::vector<double> lengths(3 * static_cast<size_t>(F.rows()));
@@ -312,7 +312,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(
     const double median = lengths[lengths.size() / 2];
     if (median > 0.0)
     {
-      RefineLongEdges(V, F, opts.refineLongEdges * median, this->NV, refinedP, refinedT);
+      RefineLongEdges(V, F, opts.RefineLongEdges * median, this->NV, refinedP, refinedT);
     }
   }
   const bool refined = !refinedP.empty() && refinedP.size() / 3 > static_cast<size_t>(this->NV);
@@ -329,9 +329,9 @@ HeatGeodesicSolver::HeatGeodesicSolver(
   this->NEdges = tri.NumberOfEdges();
   this->NBoundaryEdges = tri.NumberOfBoundaryEdges();
   this->NFixedEdges = tri.NumberOfFixedEdges();
-  if (opts.intrinsicDelaunay)
+  if (opts.IntrinsicDelaunay)
   {
-    this->NFlips = tri.FlipToDelaunay(opts.delaunay, SubRange(progress, 0.0, 0.3));
+    this->NFlips = tri.FlipToDelaunay(opts.Delaunay, SubRange(progress, 0.0, 0.3));
     this->FlipLimit = tri.HitFlipLimit();
   }
   {
@@ -345,7 +345,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(
     }
     this->H = tri.NumberOfEdges() > 0 ? sum / tri.NumberOfEdges() : 0.0;
   }
-  this->T = opts.timeStep * this->H * this->H;
+  this->T = opts.TimeStep * this->H * this->H;
   this->SecondsDelaunay = SecondsSince(start);
   ReportProgress(progress, 0.3);
 
@@ -416,7 +416,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(
   }
 
   // Boundary vertices (for the Dirichlet heat system): ends of boundary edges.
-  if (opts.boundary == BoundaryCondition::Average)
+  if (opts.Boundary == BoundaryCondition::Average)
   {
     this->OnBoundary.assign(static_cast<size_t>(nv), 0);
     for (Index e = 0; e < tri.NumberOfEdges(); ++e)
@@ -512,7 +512,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(
   // concurrently (each by one thread, so the factors do not depend on it).
   std::vector<std::pair<SpMat, const char*>> systems;
   systems.emplace_back(buildMatrix(this->T, true, 1), "heat system");
-  if (opts.boundary == BoundaryCondition::Average)
+  if (opts.Boundary == BoundaryCondition::Average)
   {
     systems.emplace_back(buildMatrix(this->T, true, 1 | 4), "Dirichlet heat system");
   }
@@ -523,7 +523,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(
 
   start = Clock::now();
   std::vector<std::unique_ptr<Cholesky>> factors(systems.size());
-  const bool parallel = ResolveThreadCount(opts.threads) > 1;
+  const bool parallel = ResolveThreadCount(opts.NumberOfThreads) > 1;
   if (parallel)
   {
     std::vector<std::exception_ptr> failed(systems.size());

@@ -463,17 +463,17 @@ bool IntrinsicTriangulation::FlipEdge(Index e)
 //------------------------------------------------------------------------------
 Index IntrinsicTriangulation::FlipToDelaunay(const Options& opts, const ProgressCallback& progress)
 {
-  if (!(opts.delaunayTolerance >= 0.0) || !std::isfinite(opts.delaunayTolerance))
+  if (!(opts.DelaunayTolerance >= 0.0) || !std::isfinite(opts.DelaunayTolerance))
   {
-    throw Error("IntrinsicTriangulation: delaunayTolerance must be a finite number >= 0.");
+    throw Error("IntrinsicTriangulation: DelaunayTolerance must be a finite number >= 0.");
   }
-  if (!(opts.maxFlipsPerEdge > 0.0))
+  if (!(opts.MaximumFlipsPerEdge > 0.0))
   {
-    throw Error("IntrinsicTriangulation: maxFlipsPerEdge must be > 0.");
+    throw Error("IntrinsicTriangulation: MaximumFlipsPerEdge must be > 0.");
   }
   this->FlipLimitHit = false;
   const Index ne = this->NumberOfEdges();
-  const double limitD = opts.maxFlipsPerEdge * static_cast<double>(ne) + 1000.0;
+  const double limitD = opts.MaximumFlipsPerEdge * static_cast<double>(ne) + 1000.0;
   const long long limit = limitD > 1e18 ? static_cast<long long>(1e18) : static_cast<long long>(limitD);
 
   // Stack of edges to check; pushed in decreasing order so the lowest id is
@@ -502,7 +502,7 @@ Index IntrinsicTriangulation::FlipToDelaunay(const Options& opts, const Progress
       ReportProgress(progress,
         static_cast<double>(processed) / static_cast<double>(processed + stack.size()));
     }
-    if (this->IsDelaunay(e, opts.delaunayTolerance))
+    if (this->IsDelaunay(e, opts.DelaunayTolerance))
     {
       continue;
     }

@@ -4,6 +4,7 @@
 #include "meshseg/Geodesic.h"
 
 #include <chrono>
+#include <string>
 #include <vector>
 
 namespace meshseg
@@ -27,6 +28,28 @@ ProgressCallback SubRange(const ProgressCallback& progress, double lo, double hi
   return [progress, lo, hi](double f) { return progress(lo + (hi - lo) * f); };
 }
 
+/// The given seeds in their order, repeats removed, with the role User.
+SeedResult GivenSeeds(const std::vector<Index>& ids, Index numVertices)
+{
+  SeedResult r;
+  std::vector<char> seen(static_cast<std::size_t>(numVertices), 0);
+  for (Index id : ids)
+  {
+    if (id < 0 || id >= numVertices)
+    {
+      throw Error("RunPipeline: seed vertex " + std::to_string(id) + " is out of range [0, " +
+        std::to_string(numVertices) + ")");
+    }
+    if (!seen[id])
+    {
+      seen[id] = 1;
+      r.Seeds.push_back(id);
+      r.Roles.push_back(SeedRole::User);
+    }
+  }
+  return r;
+}
+
 } // namespace
 
 PipelineResult RunPipeline(
@@ -36,31 +59,42 @@ PipelineResult RunPipeline(
   PipelineResult r;
   ReportProgress(progress, 0.0);
   const auto t0 = Clock::now();
-  GeodesicSolver solver(V, F, options.FeaturePoints.Method, options.FeaturePoints.NumberOfThreads);
-  const TriMeshTopology& topo = solver.Topology();
+  const TriMeshTopology topo(V, F);
   const auto t1 = Clock::now();
   ReportProgress(progress, 0.05);
   r.Curvature = ComputeCurvatures(topo, V, options.Curvature, SubRange(progress, 0.05, 0.15));
   const auto t2 = Clock::now();
-  r.FeaturePoints =
-    ComputeFeaturePoints(solver, V, options.FeaturePoints, SubRange(progress, 0.15, 0.75));
-  const auto t3 = Clock::now();
-  r.Seeds = SelectSeeds(topo, V, r.FeaturePoints.AverageGeodesicDistance,
-    r.FeaturePoints.FeaturePoint, options.Seeds, SubRange(progress, 0.75, 0.8),
-    &r.Curvature.MinCurvature);
+  auto t3 = t2;
+  std::vector<Index> seeds;
+  if (options.UserSeeds.empty())
+  {
+    GeodesicSolver solver(topo, V, F, options.FeaturePoints.Method, options.FeaturePoints.NumberOfThreads);
+    r.FeaturePoints =
+      ComputeFeaturePoints(solver, V, options.FeaturePoints, SubRange(progress, 0.15, 0.75));
+    t3 = Clock::now();
+    r.Seeds = SelectSeeds(topo, V, r.FeaturePoints.AverageGeodesicDistance,
+      r.FeaturePoints.FeaturePoint, options.Seeds, SubRange(progress, 0.75, 0.8),
+      &r.Curvature.MinCurvature);
+    seeds = r.Seeds.Seeds;
+    // SegmentMesh needs at least one seed. When the selection returns none
+    // (no candidate anywhere, e.g. an exactly symmetric shape), the centres
+    // of the components are used, else vertex 0, so that every mesh is
+    // segmented.
+    if (seeds.empty())
+    {
+      seeds = r.Seeds.Centres;
+    }
+    if (seeds.empty() && topo.NumVertices() > 0)
+    {
+      seeds.push_back(0);
+    }
+  }
+  else
+  {
+    r.Seeds = GivenSeeds(options.UserSeeds, topo.NumVertices());
+    seeds = r.Seeds.Seeds;
+  }
   const auto t4 = Clock::now();
-  // SegmentMesh needs at least one seed. When the selection returns none
-  // (no candidate anywhere, e.g. an exactly symmetric shape), the centres of
-  // the components are used, else vertex 0, so that every mesh is segmented.
-  std::vector<Index> seeds = r.Seeds.Seeds;
-  if (seeds.empty())
-  {
-    seeds = r.Seeds.Centres;
-  }
-  if (seeds.empty() && topo.NumVertices() > 0)
-  {
-    seeds.push_back(0);
-  }
   r.Segmentation =
     SegmentMesh(topo, V, r.Curvature, seeds, options.Segmentation, SubRange(progress, 0.8, 1.0));
   const auto t5 = Clock::now();

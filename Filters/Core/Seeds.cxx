@@ -4,6 +4,7 @@
 #include "meshseg/Seeds.h"
 
 #include "meshseg/Curvature.h"
+#include "meshseg/ShortestPaths.h"
 
 #include <algorithm>
 #include <cmath>
@@ -77,60 +78,26 @@ struct ComponentRun
  * cost reaches `limit`. Returns the cost (>= limit means "separated").
  */
 double ConcaveCostToTargets(const TriMeshTopology& topo, const std::vector<double>& concavity,
-  Index source, const std::vector<char>& isTarget, double limit, std::vector<double>& dist,
-  std::vector<std::pair<double, Index>>& heap)
+  Index source, const std::vector<char>& isTarget, double limit, ShortestPathSearch& search)
 {
-  // dist is all +inf on entry and restored to +inf on exit (touched list).
-  std::vector<Index> touched;
-  auto cmp = [](const std::pair<double, Index>& a, const std::pair<double, Index>& b) {
-    return a.first > b.first || (a.first == b.first && a.second > b.second);
-  };
-  heap.clear();
-  dist[source] = 0.0;
-  touched.push_back(source);
-  heap.emplace_back(0.0, source);
+  const std::vector<Index>& ringEdges = topo.OneRingEdgeIds();
+  const std::vector<Index>& ringVerts = topo.OneRingVertices();
   double result = kInf;
-  while (!heap.empty())
-  {
-    std::pop_heap(heap.begin(), heap.end(), cmp);
-    const auto [d, v] = heap.back();
-    heap.pop_back();
-    if (d > dist[v])
-    {
-      continue;
-    }
-    if (d >= limit)
-    {
-      result = d;
-      break;
-    }
-    if (isTarget[v])
-    {
-      result = d;
-      break;
-    }
-    const IndexRange ring = topo.OneRing(v);
-    const IndexRange edges = topo.OneRingEdges(v);
-    for (Index i = 0; i < ring.size(); ++i)
-    {
-      const Index u = ring[i];
-      const double nd = d + topo.EdgeLength(edges[i]) * 0.5 * (concavity[v] + concavity[u]);
-      if (nd < dist[u])
+  search.AddSource(source);
+  search.Run(
+    ArcGraph::OneRings(topo),
+    [&](Index v, Index arc) {
+      return topo.EdgeLength(ringEdges[arc]) * 0.5 * (concavity[v] + concavity[ringVerts[arc]]);
+    },
+    [&](Index v, const PathCost& cost) {
+      if (cost.Primary >= limit || isTarget[v])
       {
-        if (dist[u] == kInf)
-        {
-          touched.push_back(u);
-        }
-        dist[u] = nd;
-        heap.emplace_back(nd, u);
-        std::push_heap(heap.begin(), heap.end(), cmp);
+        result = cost.Primary;
+        return false;
       }
-    }
-  }
-  for (Index v : touched)
-  {
-    dist[v] = kInf;
-  }
+      return true;
+    });
+  search.Reset();
   return result;
 }
 
@@ -462,8 +429,7 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
       kmin = &fitted;
     }
     std::vector<double> concavity(nv, 0.0);
-    std::vector<double> dist(nv, kInf);
-    std::vector<std::pair<double, Index>> heap;
+    ShortestPathSearch search(nv);
     std::vector<char> target(nv, 0);
     std::vector<Index> centreSeeds;
     for (size_t r = 0; r < runs.size(); ++r)
@@ -487,7 +453,7 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
         target[*q] = isSeed[*q];
       }
       const double cost =
-        ConcaveCostToTargets(topo, concavity, run.Centre, target, options.CentreConcavity, dist, heap);
+        ConcaveCostToTargets(topo, concavity, run.Centre, target, options.CentreConcavity, search);
       if (cost >= options.CentreConcavity)
       {
         centreSeeds.push_back(run.Centre);

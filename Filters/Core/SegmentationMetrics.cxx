@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshseg/SegmentationMetrics.h"
 
+#include "meshseg/ShortestPaths.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -205,51 +207,27 @@ void SegmentationEvaluator::DistanceToSet(
   const std::vector<char>& sources, const std::vector<char>& targets, std::vector<double>& dist) const
 {
   // Multi-source Dijkstra along mesh edges (shortest edge paths approximate
-  // geodesic distances, as in segEval). Ties in the heap are broken by vertex
-  // id, so the result is deterministic (distances do not depend on it anyway).
-  const double inf = std::numeric_limits<double>::infinity();
-  dist.assign(static_cast<std::size_t>(this->NumVertices), inf);
-  using Item = std::pair<double, Index>;
-  std::vector<Item> heapStorage;
-  heapStorage.reserve(static_cast<std::size_t>(this->NumVertices));
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap(
-    std::greater<Item>(), std::move(heapStorage));
-  // Only the distances of the target vertices are needed: stop as soon as
-  // all of them are settled (other vertices may keep tentative distances).
+  // geodesic distances, as in segEval). Only the distances of the target
+  // vertices are needed: the search stops once all of them are settled
+  // (other vertices may keep tentative distances).
+  ShortestPathSearch search(this->NumVertices);
   Index remaining = 0;
   for (Index v = 0; v < this->NumVertices; ++v)
   {
     remaining += targets[v] ? 1 : 0;
     if (sources[v])
     {
-      dist[v] = 0.0;
-      heap.push({ 0.0, v });
+      search.AddSource(v);
     }
   }
-  while (!heap.empty() && remaining > 0)
+  if (remaining > 0)
   {
-    const Item top = heap.top();
-    heap.pop();
-    const Index u = top.second;
-    if (top.first > dist[u])
-    {
-      continue;
-    }
-    if (targets[u])
-    {
-      --remaining; // each vertex is settled (popped with dist[u]) exactly once
-    }
-    for (Index k = this->GraphOffset[u]; k < this->GraphOffset[u + 1]; ++k)
-    {
-      const Index w = this->GraphNeighbor[k];
-      const double nd = top.first + this->GraphLength[k];
-      if (nd < dist[w])
-      {
-        dist[w] = nd;
-        heap.push({ nd, w });
-      }
-    }
+    search.Run(
+      ArcGraph::FromArrays(this->GraphOffset, this->GraphNeighbor),
+      [this](Index, Index arc) { return this->GraphLength[arc]; },
+      [&](Index v, const PathCost&) { return !targets[v] || --remaining > 0; });
   }
+  dist = search.Costs();
 }
 
 SegmentationMetrics SegmentationEvaluator::Compare(const std::vector<int>& computed,

@@ -12,6 +12,7 @@ set(meshseg_core_tests
   TestSeeds
   TestSegmentation
   TestSegmentationMetrics
+  TestShortestPaths
   TestTopology)
 foreach (_t IN LISTS meshseg_core_tests)
   add_executable(MeshSegCore${_t} ${_t}.cxx)

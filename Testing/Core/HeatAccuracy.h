@@ -44,8 +44,8 @@ inline HeatAccuracy MeasureHeatAccuracy(const Mesh& m)
   ExactGeodesicSolver exact(topology, m.V);
   HeatGeodesicSolver heat(m.V, m.F);
   HeatGeodesicOptions plainOptions;
-  plainOptions.intrinsicDelaunay = false;
-  plainOptions.refineLongEdges = 0.0;
+  plainOptions.IntrinsicDelaunay = false;
+  plainOptions.RefineLongEdges = 0.0;
   HeatGeodesicSolver plain(m.V, m.F, plainOptions);
   const Index nv = static_cast<Index>(m.V.rows());
   const std::vector<Index> sources = { 0, nv / 2 };

@@ -99,7 +99,7 @@ TEST(Curvature, IcosphereWithoutLinearTerms)
   const double r = 0.7;
   const mt::Mesh m = mt::Icosphere(r, 4);
   CurvatureOptions o;
-  o.LinearTerms = false;
+  o.FitLinearTerms = false;
   const CurvatureResult c = Curvatures(m, o);
   ExpectAllFinite(c);
   for (Eigen::Index v = 0; v < m.V.rows(); ++v)
@@ -360,9 +360,9 @@ TEST(Curvature, InvalidInputAndAbort)
   const mt::Mesh m = mt::Icosphere(1.0, 2);
   const TriMeshTopology topo(m.V, m.F);
   CurvatureOptions bad;
-  bad.Rings = 0;
+  bad.NumberOfRings = 0;
   EXPECT_THROW(ComputeCurvatures(topo, m.V, bad), meshseg::Error);
-  bad.Rings = 100;
+  bad.NumberOfRings = 100;
   EXPECT_THROW(ComputeCurvatures(topo, m.V, bad), meshseg::Error);
   const meshseg::Points fewer = m.V.topRows(m.V.rows() - 1);
   EXPECT_THROW(ComputeCurvatures(topo, fewer, {}), meshseg::Error);
@@ -387,7 +387,7 @@ TEST(Curvature, MoreRingsStillAccurate)
   for (int rings : { 1, 3 })
   {
     CurvatureOptions o;
-    o.Rings = rings;
+    o.NumberOfRings = rings;
     const CurvatureResult c = Curvatures(m, o);
     ExpectAllFinite(c);
     for (Eigen::Index v = 0; v < m.V.rows(); ++v)

@@ -445,7 +445,7 @@ TEST(HeatGeodesic, PlanarGridIsNearEuclidean)
   HeatGeodesicOptions opts;
   const double errCentre = PlaneError(m, CenterVertex(n), opts);
   const double errCorner = PlaneError(m, 0, opts);
-  opts.boundary = HeatGeodesicOptions().boundary == meshseg::HeatBoundaryCondition::Neumann
+  opts.Boundary = HeatGeodesicOptions().Boundary == meshseg::HeatBoundaryCondition::Neumann
     ? meshseg::HeatBoundaryCondition::Average
     : meshseg::HeatBoundaryCondition::Neumann;
   const double errCentreAvg = PlaneError(m, CenterVertex(n), opts);
@@ -472,9 +472,9 @@ TEST(HeatGeodesic, SliversMuchBetterWithIntrinsicDelaunay)
   const Mesh regular = meshseg::testing::PlanarGrid(n, n);
   // Refinement off in both runs, to compare the flips alone.
   HeatGeodesicOptions on;
-  on.refineLongEdges = 0.0;
+  on.RefineLongEdges = 0.0;
   HeatGeodesicOptions off = on;
-  off.intrinsicDelaunay = false;
+  off.IntrinsicDelaunay = false;
   Index flips = 0;
   const double errOn = PlaneError(sliver, CenterVertex(n), on, &flips);
   const double errOff = PlaneError(sliver, CenterVertex(n), off);
@@ -512,7 +512,7 @@ TEST(HeatGeodesic, RefinementResolvesLargeFaces)
   const Index source = (n / 2) * (n + 1); // (0, 0.5)
   auto farError = [&](double refine, Index* added) {
     HeatGeodesicOptions opts;
-    opts.refineLongEdges = refine;
+    opts.RefineLongEdges = refine;
     HeatGeodesicSolver solver(m.V, m.F, opts);
     *added = solver.NumberOfAddedVertices();
     EXPECT_LE(*added, nv + 2);
@@ -633,9 +633,9 @@ TEST(HeatGeodesic, ComputeManyEqualsCompute)
 {
   const Mesh m = BumpySphere(3, 0.1, 2);
   HeatGeodesicOptions sequential;
-  sequential.threads = 1;
+  sequential.NumberOfThreads = 1;
   HeatGeodesicOptions parallel;
-  parallel.threads = 2;
+  parallel.NumberOfThreads = 2;
   HeatGeodesicSolver a(m.V, m.F, sequential);
   HeatGeodesicSolver b(m.V, m.F, parallel);
   std::vector<std::vector<Index>> sets;
@@ -752,7 +752,7 @@ TEST(HeatGeodesic, TimeStepFactor)
   const std::vector<Index> sources = { 0, 7 };
   auto error = [&](double factor) {
     HeatGeodesicOptions opts;
-    opts.timeStep = factor;
+    opts.TimeStep = factor;
     HeatGeodesicSolver solver(m.V, m.F, opts);
     EXPECT_NEAR(solver.TimeStep(), factor * solver.MeanEdgeLength() * solver.MeanEdgeLength(), 1e-15);
     std::vector<double> d;
@@ -805,13 +805,13 @@ TEST(HeatGeodesic, BadInputThrows)
   for (double t : { 0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
   {
     HeatGeodesicOptions opts;
-    opts.timeStep = t;
+    opts.TimeStep = t;
     EXPECT_THROW(HeatGeodesicSolver(m.V, m.F, opts), meshseg::Error);
   }
   for (double r : { -1.0, 0.5, std::numeric_limits<double>::quiet_NaN() })
   {
     HeatGeodesicOptions opts;
-    opts.refineLongEdges = r;
+    opts.RefineLongEdges = r;
     EXPECT_THROW(HeatGeodesicSolver(m.V, m.F, opts), meshseg::Error);
   }
   HeatGeodesicSolver solver(m.V, m.F);
@@ -832,7 +832,7 @@ TEST(HeatGeodesic, DegenerateFacesAreHandled)
   for (bool idt : { true, false })
   {
     HeatGeodesicOptions opts;
-    opts.intrinsicDelaunay = idt;
+    opts.IntrinsicDelaunay = idt;
     HeatGeodesicSolver solver(m.V, m.F, opts);
     std::vector<double> d;
     solver.Compute({ 0 }, d);

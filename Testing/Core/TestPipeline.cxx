@@ -254,7 +254,7 @@ TEST(Pipeline, InvalidInputThrows)
   o.Segmentation.CurvatureWeight = -1.0;
   EXPECT_THROW(RunPipeline(m.V, m.F, o), Error);
   o = PipelineOptions();
-  o.Curvature.Rings = 0;
+  o.Curvature.NumberOfRings = 0;
   EXPECT_THROW(RunPipeline(m.V, m.F, o), Error);
   o = PipelineOptions();
   o.Seeds.MaximumNumberOfSeeds = 0;
@@ -331,4 +331,27 @@ TEST(Pipeline, SoupSegmentsLikeTheWeldedMesh)
     std::vector<int>(b.Segmentation.FaceLabels.begin(), b.Segmentation.FaceLabels.end()));
   std::cout << "soup vs mesh: 1 - RI " << difference << "\n";
   EXPECT_LT(difference, 0.01);
+}
+
+TEST(Pipeline, GivenSeedsSkipTheSelection)
+{
+  const Shape s = Starfish();
+  PipelineOptions o;
+  const PipelineResult automatic = RunPipeline(s.M.V, s.M.F, o);
+  // The automatic seeds given back, repeated and in the same order: the same
+  // segmentation, without feature points, every seed with the role User.
+  o.UserSeeds = automatic.Seeds.Seeds;
+  o.UserSeeds.push_back(o.UserSeeds.front());
+  const PipelineResult given = RunPipeline(s.M.V, s.M.F, o);
+  EXPECT_EQ(given.Seeds.Seeds, automatic.Seeds.Seeds);
+  EXPECT_EQ(given.Seeds.Roles, std::vector<SeedRole>(automatic.Seeds.Seeds.size(), SeedRole::User));
+  EXPECT_TRUE(given.FeaturePoints.AverageGeodesicDistance.empty());
+  EXPECT_EQ(given.SecondsFeaturePoints, 0.0);
+  EXPECT_EQ(given.Segmentation.FaceLabels, automatic.Segmentation.FaceLabels);
+  EXPECT_EQ(given.Segmentation.VertexLabels, automatic.Segmentation.VertexLabels);
+
+  o.UserSeeds = { static_cast<Index>(s.M.V.rows()) };
+  EXPECT_THROW(RunPipeline(s.M.V, s.M.F, o), Error);
+  o.UserSeeds = { -1 };
+  EXPECT_THROW(RunPipeline(s.M.V, s.M.F, o), Error);
 }

@@ -18,7 +18,7 @@
  *     (local coordinates x = (q-p).t1, y = (q-p).t2, z = (q-p).n):
  *        z = a x^2 + b x y + c y^2 + d x + e y
  *     The surface is forced through p (no constant term). The linear terms
- *     d, e are included by default (CurvatureOptions::LinearTerms): they
+ *     d, e are included by default (CurvatureOptions::FitLinearTerms): they
  *     absorb the error of the vertex normal, i.e. the normal is implicitly
  *     re-estimated as the normal of the fitted surface at p, (-d, -e, 1)
  *     normalised.
@@ -45,7 +45,7 @@
  * Special cases (never NaN or infinity in the output):
  *  - a vertex whose neighbourhood gives fewer than 5 usable points (or a
  *    rank-deficient 5-term fit) is retried with one more ring (up to
- *    Rings + 1, e.g. three rings by default); if that still fails, a 3-term
+ *    NumberOfRings + 1, e.g. three rings by default); if that still fails, a 3-term
  *    fit z = a x^2 + b x y + c y^2 (no linear terms) is tried (needs rank 3);
  *    if that fails too, or the vertex has no usable normal (isolated vertex,
  *    normals cancelling on a non-manifold fan), its curvatures are 0, its
@@ -75,12 +75,12 @@ namespace meshseg
 struct CurvatureOptions
 {
   /// Neighbourhood size in edge rings (>= 1, <= 8). Default 2, as in Jiao et
-  /// al. 2015. Vertices with too few neighbours are retried with Rings + 1.
-  int Rings = 2;
+  /// al. 2015. Vertices with too few neighbours are retried with NumberOfRings + 1.
+  int NumberOfRings = 2;
   /// Include the linear terms d x + e y in the quadric (recommended; see the
   /// file documentation). When false, the vertex normal is taken as exact and
   /// only z = a x^2 + b x y + c y^2 is fitted.
-  bool LinearTerms = true;
+  bool FitLinearTerms = true;
 };
 
 /// Per-vertex curvature quantities (all arrays have #V entries / rows).
@@ -94,7 +94,7 @@ struct CurvatureResult
   std::vector<double> ShapeIndex;   ///< in [-1, 1], see the file documentation
   Points MinDirection;              ///< #V by 3 unit principal direction of kmin
   Points MaxDirection;              ///< #V by 3 unit principal direction of kmax
-  /// Number of vertices that needed Rings + 1 rings.
+  /// Number of vertices that needed NumberOfRings + 1 rings.
   Index NumWidened = 0;
   /// Number of vertices fitted without linear terms as a fallback.
   Index NumReducedFit = 0;

@@ -71,6 +71,13 @@ public:
    */
   GeodesicSolver(const Points& V, const Triangles& F, GeodesicMethod method = GeodesicMethod::Exact,
     int threads = 0);
+  /**
+   * The same on a topology built already from (V, F), which the solver
+   * borrows: it must outlive the solver.
+   * @throws meshseg::Error when V does not match the topology.
+   */
+  GeodesicSolver(const TriMeshTopology& topology, const Points& V, const Triangles& F,
+    GeodesicMethod method = GeodesicMethod::Exact, int threads = 0);
   ~GeodesicSolver();
   GeodesicSolver(const GeodesicSolver&) = delete;
   GeodesicSolver& operator=(const GeodesicSolver&) = delete;
@@ -108,10 +115,13 @@ public:
   const TriMeshTopology& Topology() const { return *Topo; }
 
 private:
+  void Build(const Triangles& F, int threads);
+
   GeodesicMethod Kind;
   int Threads = 1; // resolved thread count (>= 1)
   Points V;
-  std::unique_ptr<TriMeshTopology> Topo;
+  std::unique_ptr<TriMeshTopology> OwnedTopology; // null when borrowed
+  const TriMeshTopology* Topo;
   std::unique_ptr<DijkstraGeodesicSolver> Dijkstra;
   std::unique_ptr<ExactGeodesicSolver> Exact;
   std::unique_ptr<HeatGeodesicSolver> Heat;

@@ -25,20 +25,20 @@
  * the same surface but no edge with negative cotangent weight: the result no
  * longer depends on poor (obtuse, sliver) input triangles, as recommended in
  * section 3.3 of the CACM paper. Boundary edges are never flipped, non-manifold
- * edges are kept fixed (see IntrinsicDelaunay.h). Options::intrinsicDelaunay =
+ * edges are kept fixed (see IntrinsicDelaunay.h). Options::IntrinsicDelaunay =
  * false uses the input triangles directly (for comparison).
  *
  * Long edges. Flips keep the vertex set. Where the input has very large
  * triangles among small ones, the vertex set itself is too sparse; edges
- * longer than Options::refineLongEdges times the median edge length are
+ * longer than Options::RefineLongEdges times the median edge length are
  * therefore split at their midpoints beforehand (extrinsically, on the
- * surface; see HeatGeodesicOptions::refineLongEdges). On the 38 PSB meshes
+ * surface; see HeatGeodesicOptions::RefineLongEdges). On the 38 PSB meshes
  * this brings the three worst meshes from 3.5-3.9% mean relative error to
  * about 1% (against exact polyhedral geodesics).
  *
  * Choices (documented next to the code as well):
  *  - t = m h^2 with h the mean edge length of the triangulation the operators
- *    are built on (after refinement and flips), m = Options::timeStep (1 by
+ *    are built on (after refinement and flips), m = Options::TimeStep (1 by
  *    default, the paper's recommendation). Sliver input has long edges that
  *    overstate the resolution; the iDT's edges measure it.
  *  - The Poisson matrix L is singular (constants per connected component). It
@@ -97,36 +97,36 @@ struct HeatGeodesicOptions
   /// Factor m of the time step t = m h^2, h = mean edge length of the input.
   /// Must be finite and > 0. Default 1 (Crane et al.). Larger values give
   /// smoother, less accurate distances.
-  double timeStep = 1.0;
+  double TimeStep = 1.0;
 
   /// Compute on the intrinsic Delaunay triangulation (default true). false:
   /// use the input triangles as they are, without refinement (for comparison).
-  bool intrinsicDelaunay = true;
+  bool IntrinsicDelaunay = true;
 
   /// Extrinsic refinement of long edges before the iDT, as a multiple of the
   /// median edge length (0 disables it). Flips cannot create vertices, so a
   /// region tiled by a few huge triangles (the flat bottom of a cup, the base
   /// of a bust) stays under-resolved and the heat method errs there by 20-40%.
-  /// Edges longer than refineLongEdges * median are split at their midpoints
+  /// Edges longer than RefineLongEdges * median are split at their midpoints
   /// (which lie on the surface, so the surface is unchanged) until none is
   /// left or the number of added vertices would exceed the number of input
   /// vertices. The added vertices are internal: distances are returned for the
-  /// input vertices only. Ignored when intrinsicDelaunay is false (the split
+  /// input vertices only. Ignored when IntrinsicDelaunay is false (the split
   /// triangles can be poor; only the flips repair them). Default 4.
-  double refineLongEdges = 4.0;
+  double RefineLongEdges = 4.0;
 
   /// Boundary conditions of the heat step. Default Neumann.
-  HeatBoundaryCondition boundary = HeatBoundaryCondition::Neumann;
+  HeatBoundaryCondition Boundary = HeatBoundaryCondition::Neumann;
 
   /// Tolerances of the intrinsic Delaunay flips.
-  IntrinsicDelaunayOptions delaunay;
+  IntrinsicDelaunayOptions Delaunay;
 
   /// Threads for the factorisations: the heat and Poisson systems (and the
   /// Dirichlet one) are independent and are factorised concurrently when
   /// threads != 1. 0 (default) = automatic: two when the machine has two
   /// cores or more. The result does not depend on it (each factorisation is
   /// computed by one thread in a fixed order).
-  int threads = 0;
+  int NumberOfThreads = 0;
 };
 
 /**
@@ -185,10 +185,10 @@ public:
 
   /// Number of (input) vertices.
   Index NumberOfVertices() const { return this->NV; }
-  /// Number of vertices added by Options::refineLongEdges.
+  /// Number of vertices added by Options::RefineLongEdges.
   Index NumberOfAddedVertices() const { return this->NVI - this->NV; }
   /// Number of edge flips of the intrinsic Delaunay triangulation (0 when
-  /// Options::intrinsicDelaunay is false).
+  /// Options::IntrinsicDelaunay is false).
   Index NumberOfFlips() const { return this->NFlips; }
   /// Number of edges of the (refined) mesh, unchanged by flips.
   Index NumberOfEdges() const { return this->NEdges; }

@@ -67,14 +67,14 @@ struct IntrinsicDelaunayOptions
   /// i.e. when the angles opposite to it sum to more than pi (up to a
   /// relative tolerance; see IsDelaunay). The tolerance avoids endless flips
   /// of (numerically) cocircular configurations. Default 1e-12.
-  double delaunayTolerance = 1e-12;
+  double DelaunayTolerance = 1e-12;
 
   /// Safety limit on the number of flips, as a multiple of the number of
   /// edges. The flip algorithm terminates in theory (Bobenko & Springborn
   /// 2007); this only guarantees termination against round-off. When the
   /// limit is hit, FlipToDelaunay stops and HitFlipLimit() returns true.
   /// Default 100.
-  double maxFlipsPerEdge = 100.0;
+  double MaximumFlipsPerEdge = 100.0;
 };
 
 /**
@@ -132,7 +132,7 @@ public:
   double OppositeAngleSum(Index e) const;
 
   /// Delaunay test of a flippable edge with the relative tolerance of
-  /// Options::delaunayTolerance. Non-flippable edges count as Delaunay.
+  /// Options::DelaunayTolerance. Non-flippable edges count as Delaunay.
   bool IsDelaunay(Index e, double tolerance = 1e-12) const;
 
   Index NumberOfVertices() const { return this->NV; }
@@ -143,7 +143,7 @@ public:
 
   /// Total number of flips performed so far.
   Index NumberOfFlips() const { return this->NFlips; }
-  /// True if the last FlipToDelaunay stopped at Options::maxFlipsPerEdge.
+  /// True if the last FlipToDelaunay stopped at Options::MaximumFlipsPerEdge.
   bool HitFlipLimit() const { return this->FlipLimitHit; }
 
   /// Vertex at corner c (0..2) of face f. Faces may be re-oriented with

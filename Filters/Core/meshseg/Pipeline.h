@@ -5,16 +5,20 @@
  *        segmentation guided by points") in one call.
  *
  * Stages, in order (each one the core function of its own header):
- *  1. topology and geodesic set-up: a meshseg::GeodesicSolver built with
- *     PipelineOptions::FeaturePoints.Method (it owns the TriMeshTopology used
- *     by every later stage, so the mesh is analysed once);
+ *  1. topology: a meshseg::TriMeshTopology of (V, F), used by every later
+ *     stage, so the mesh is analysed once;
  *  2. curvature: ComputeCurvatures (Curvature.h), two-ring quadric fit;
- *  3. feature points: ComputeFeaturePoints (FeaturePoints.h, section 3.1),
- *     average geodesic distance and its local maxima, on the solver of 1;
+ *  3. feature points: a meshseg::GeodesicSolver on that topology with
+ *     PipelineOptions::FeaturePoints.Method (for the heat method: its
+ *     factorisations), then ComputeFeaturePoints (FeaturePoints.h, section
+ *     3.1), the average geodesic distance and its local maxima;
  *  4. seeds: SelectSeeds (Seeds.h, sections 3.2-3.3);
  *  5. segmentation: SegmentMesh (Segmentation.h, section 4).
+ * With seeds given (PipelineOptions::UserSeeds), stages 3 and 4 are
+ * skipped and those vertices are the seeds.
  *
- * Used by the one-shot VTK filter and the command-line tool. Deterministic.
+ * Used by the one-shot VTK filter (vtkMeshSegPointGuidedSegmentation), hence
+ * by the command-line tool. Deterministic.
  */
 #ifndef meshseg_Pipeline_h
 #define meshseg_Pipeline_h
@@ -25,6 +29,8 @@
 #include "meshseg/Segmentation.h"
 #include "meshseg/Types.h"
 
+#include <vector>
+
 namespace meshseg
 {
 
@@ -32,23 +38,27 @@ namespace meshseg
 struct PipelineOptions
 {
   CurvatureOptions Curvature;
-  /// Also selects the geodesic method of the solver built in stage 1.
+  /// Also selects the geodesic method and threads of stage 3's solver.
   FeaturePointOptions FeaturePoints;
   SeedOptions Seeds;
   SegmentationOptions Segmentation;
+  /// Seeds given instead of selected: vertex ids in [0, #V), in this order
+  /// (repeats ignored). When any is given, stages 3 and 4 are skipped.
+  std::vector<Index> UserSeeds;
 };
 
 /// Results of every stage plus wall-clock seconds per stage.
 struct PipelineResult
 {
   CurvatureResult Curvature;
+  /// Empty (no arrays) when the seeds were given.
   FeaturePointResult FeaturePoints;
+  /// The seeds used, with their roles (SeedRole::User for given seeds).
   SeedResult Seeds;
   SegmentationResult Segmentation;
-  /// Stage 1: topology plus the geodesic solver's precomputation (for the
-  /// heat method: the factorisations), which builds the topology itself.
   double SecondsTopology = 0.0;
   double SecondsCurvature = 0.0;
+  /// Stage 3, the geodesic solver's set-up included (0 with given seeds).
   double SecondsFeaturePoints = 0.0;
   double SecondsSeeds = 0.0;
   double SecondsSegmentation = 0.0;
@@ -61,12 +71,13 @@ struct PipelineResult
  * @param[in] F         #F by 3 triangles (indices in [0, #V), three distinct).
  * @param[in] options   options of every stage.
  * @param[in] progress  optional; fractions over the whole run (stage weights:
- *                      set-up 0-5%, curvature 5-15%, feature points 15-75%,
- *                      seeds 75-80%, segmentation 80-100%); returning false
- *                      throws meshseg::Aborted.
+ *                      topology 0-5%, curvature 5-15%, feature points
+ *                      15-75%, seeds 75-80%, segmentation 80-100%); returning
+ *                      false throws meshseg::Aborted.
  * @return the results of every stage.
  * @throws meshseg::Error on invalid input or options (from the stage that
- *         detects it); meshseg::Aborted when the callback asks to stop.
+ *         detects it; a given seed out of range); meshseg::Aborted when the
+ *         callback asks to stop.
  */
 PipelineResult RunPipeline(const Points& V, const Triangles& F, const PipelineOptions& options = {},
   const ProgressCallback& progress = {});

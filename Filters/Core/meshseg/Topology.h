@@ -90,6 +90,9 @@ public:
   const std::vector<Index>& OneRingOffsets() const { return RingOffsets; }
   /// CSR concatenation of all one-rings.
   const std::vector<Index>& OneRingVertices() const { return RingVerts; }
+  /// CSR concatenation of the one-rings' edge ids, parallel to
+  /// OneRingVertices() (entry k is the edge to OneRingVertices()[k]).
+  const std::vector<Index>& OneRingEdgeIds() const { return RingEdges; }
   /**
    * Vertices at edge distance 1 or 2 from v (v excluded), sorted by id.
    * @param[in]  v   vertex id.

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file RegionGraph.h
+ * @brief Regions of a labelled mesh and their adjacency, for the clustering
+ *        steps of the segmentation (Segmentation.h, steps 2-5): connected
+ *        pieces of equal label (union-find), a region adjacency graph with
+ *        boundary lengths and concavities, and the absorption of islands.
+ */
+#ifndef meshseg_RegionGraph_h
+#define meshseg_RegionGraph_h
+
+#include "meshseg/Types.h"
+
+#include <vector>
+
+namespace meshseg
+{
+
+/// Union-find with path halving; the root of a union is the smaller root.
+class UnionFind
+{
+public:
+  explicit UnionFind(Index n);
+  Index Find(Index x);
+  /// Joins the sets of a and b; the root is the smaller of the two roots.
+  void Unite(Index a, Index b);
+
+private:
+  std::vector<Index> Parent;
+};
+
+/**
+ * Numbers the sets of `uf` over elements 0..n-1 in the order of their
+ * smallest element: piece[i] is the number of i's set.
+ * @return the number of pieces.
+ */
+Index NumberPieces(UnionFind& uf, Index n, std::vector<Index>& piece);
+
+/// One mesh edge (or a sum of them) between regions A and B, A != B.
+struct RegionBoundary
+{
+  Index A;
+  Index B;
+  double Length;
+  double Concavity; ///< length times the concave turn (EdgeCosts::ConcaveTurn)
+};
+
+/**
+ * Region adjacency graph. Regions are "pieces" (connected sets of equally
+ * labelled vertices or faces); each root region keeps a list of links to
+ * neighbouring root regions with the total boundary length and the
+ * boundary's integrated concavity. Merging `from` into `into` keeps `into`
+ * as the root. The number of regions is small (tens to a few thousand), so
+ * the per-region lists are plain vectors.
+ */
+class RegionGraph
+{
+public:
+  struct Link
+  {
+    Index To;
+    double Length;
+    double Concavity; ///< sum over boundary edges of length * concave turn
+  };
+
+  explicit RegionGraph(Index n);
+
+  /// Adds the boundaries (per mesh edge; they are summed per pair of regions).
+  void Build(std::vector<RegionBoundary>& boundaries);
+
+  /// The root region that region x was merged into (x itself if none).
+  Index Find(Index x);
+
+  const std::vector<Link>& Neighbours(Index root) const { return this->Links[root]; }
+
+  /// The neighbour sharing the longest boundary (ties: smaller id); -1 if none.
+  Index LongestBoundaryNeighbour(Index root) const;
+
+  /// Merges root `from` into root `into`.
+  void Merge(Index from, Index into);
+
+private:
+  std::vector<std::vector<Link>> Links;
+  std::vector<Index> Root;
+};
+
+/**
+ * Connectivity clean-up: every region that is not a main one (isMain) is
+ * merged, smallest area first (ties by region id), into the neighbour it
+ * shares the longest boundary with, unless it has been merged into a main
+ * region already. Regions without any neighbour are kept (a whole component).
+ */
+void AbsorbIslands(RegionGraph& graph, const std::vector<double>& area,
+  const std::vector<char>& isMain);
+
+} // namespace meshseg
+
+#endif
