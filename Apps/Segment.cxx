@@ -113,22 +113,22 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
   }
   if (opt.Has("--agd-all"))
   {
-    filter->SetFeaturePointMode(0);
+    filter->SetFeaturePointModeToAll();
   }
   if (opt.Has("--geodesic"))
   {
     const std::string m = opt.Get("--geodesic");
     if (m == "exact")
     {
-      filter->SetGeodesicMethod(0);
+      filter->SetGeodesicMethodToExact();
     }
     else if (m == "heat")
     {
-      filter->SetGeodesicMethod(1);
+      filter->SetGeodesicMethodToHeat();
     }
     else if (m == "dijkstra")
     {
-      filter->SetGeodesicMethod(2);
+      filter->SetGeodesicMethodToDijkstra();
     }
     else
     {

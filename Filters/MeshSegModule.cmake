@@ -19,9 +19,22 @@ set(classes
   )
 list(TRANSFORM classes PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
 
-# Private helpers, not wrapped.
-set(private_sources "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegInternal.cxx")
-set(private_headers "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegInternal.h")
+# Private helpers, not wrapped, one concern each: conversion to the core's
+# mesh, the mesh-to-input mapping of results, the output arrays, the shared
+# filter glue (ports, progress, options), the distributed (MPI) execution.
+set(private_names
+  vtkMeshSegCoreMesh
+  vtkMeshSegDistributedMesh
+  vtkMeshSegFilterSupport
+  vtkMeshSegInputMapping
+  vtkMeshSegOutputArrays
+  )
+set(private_sources ${private_names})
+list(TRANSFORM private_sources PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
+list(TRANSFORM private_sources APPEND ".cxx")
+set(private_headers ${private_names})
+list(TRANSFORM private_headers PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
+list(TRANSFORM private_headers APPEND ".h")
 
 vtk_module_add_module(MeshSeg::Filters
   CLASSES ${classes}

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegCurvatures.h"
 
-#include "vtkMeshSegInternal.h"
+#include "vtkMeshSegCoreMesh.h"
+#include "vtkMeshSegFilterSupport.h"
+#include "vtkMeshSegOutputArrays.h"
 
-#include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -16,26 +17,10 @@
 
 vtkStandardNewMacro(vtkMeshSegCurvatures);
 
-namespace
+//------------------------------------------------------------------------------
+vtkMeshSegCurvatures::vtkMeshSegCurvatures()
 {
-void AddScalar(vtkPolyData* output, const char* name, const std::vector<double>& values)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), a->GetPointer(0));
-  output->GetPointData()->AddArray(a);
-}
-
-void AddVector(vtkPolyData* output, const char* name, const meshseg::Points& values)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(3);
-  a->SetNumberOfTuples(values.rows());
-  std::copy(values.data(), values.data() + values.size(), a->GetPointer(0));
-  output->GetPointData()->AddArray(a);
-}
+  vtkMeshSegInternal::SetCurvatureOptions(this, meshseg::CurvatureOptions());
 }
 
 //------------------------------------------------------------------------------
@@ -51,9 +36,7 @@ int vtkMeshSegCurvatures::ExecuteMesh(
     this->UpdateProgress(0.0);
     const meshseg::TriMeshTopology topology(V, F);
     this->UpdateProgress(0.1);
-    meshseg::CurvatureOptions options;
-    options.Rings = this->NumberOfRings;
-    options.LinearTerms = this->FitLinearTerms;
+    const meshseg::CurvatureOptions options = vtkMeshSegInternal::CurvatureOptionsOf(this);
     result = meshseg::ComputeCurvatures(
       topology, V, options, vtkMeshSegInternal::MakeProgress(this, 0.1, 1.0));
   }
@@ -68,18 +51,7 @@ int vtkMeshSegCurvatures::ExecuteMesh(
   }
 
   output->ShallowCopy(input);
-  AddScalar(output, "MinimumCurvature", result.MinCurvature);
-  AddScalar(output, "MaximumCurvature", result.MaxCurvature);
-  AddScalar(output, "MeanCurvature", result.Mean);
-  AddScalar(output, "GaussCurvature", result.Gauss);
-  AddScalar(output, "AbsoluteCurvature", result.Absolute);
-  AddScalar(output, "ShapeIndex", result.ShapeIndex);
-  if (this->ComputePrincipalDirections)
-  {
-    AddVector(output, "MinimumCurvatureDirection", result.MinDirection);
-    AddVector(output, "MaximumCurvatureDirection", result.MaxDirection);
-  }
-  output->GetPointData()->SetActiveScalars("MeanCurvature");
+  vtkMeshSegInternal::AddCurvatureArrays(output, result, this->ComputePrincipalDirections);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -41,8 +41,9 @@ public:
 
   ///@{
   /**
-   * Neighbourhood size in edge rings, 1 to 8. Default 2. Vertices with too
-   * few neighbours for the fit use one ring more.
+   * Neighbourhood size in edge rings, 1 to 8 (clamped). Vertices with too
+   * few neighbours for the fit use one ring more. Meaning and default:
+   * meshseg::CurvatureOptions::NumberOfRings.
    */
   vtkSetClampMacro(NumberOfRings, int, 1, 8);
   vtkGetMacro(NumberOfRings, int);
@@ -50,9 +51,10 @@ public:
 
   ///@{
   /**
-   * Fit the linear terms d x + e y too (default on), which corrects for a
-   * vertex normal that is not exactly the surface normal. Off: the normal is
-   * taken as exact and only the quadratic terms are fitted.
+   * Fit the linear terms d x + e y too, which corrects for a vertex normal
+   * that is not exactly the surface normal; off: the normal is taken as exact
+   * and only the quadratic terms are fitted. Default:
+   * meshseg::CurvatureOptions::FitLinearTerms.
    */
   vtkSetMacro(FitLinearTerms, bool);
   vtkGetMacro(FitLinearTerms, bool);
@@ -69,15 +71,15 @@ public:
   ///@}
 
 protected:
-  vtkMeshSegCurvatures() = default;
+  vtkMeshSegCurvatures();
   ~vtkMeshSegCurvatures() override = default;
 
   int ExecuteMesh(vtkPolyData* mesh, vtkDataSet* points, vtkPolyData* output,
     vtkPolyData* secondOutput) override;
   const char* GetActionDescription() const override;
 
-  int NumberOfRings = 2;
-  bool FitLinearTerms = true;
+  int NumberOfRings;
+  bool FitLinearTerms;
   bool ComputePrincipalDirections = false;
 
 private:

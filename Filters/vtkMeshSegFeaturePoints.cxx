@@ -1,60 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegFeaturePoints.h"
 
-#include "vtkMeshSegInternal.h"
+#include "vtkMeshSegCoreMesh.h"
+#include "vtkMeshSegFilterSupport.h"
+#include "vtkMeshSegOutputArrays.h"
 
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
-#include "vtkDoubleArray.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkPolyData.h"
 
 #include "meshseg/FeaturePoints.h"
 
 vtkStandardNewMacro(vtkMeshSegFeaturePoints);
 
-// Declared in vtkMeshSegInternal.h (also used by the one-shot filter).
-namespace vtkMeshSegInternal
-{
-void AddFeaturePointArrays(vtkPolyData* output, const meshseg::FeaturePointResult& result)
-{
-  const vtkIdType n = output->GetNumberOfPoints();
-  vtkNew<vtkDoubleArray> agd;
-  agd->SetName("AverageGeodesicDistance");
-  agd->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> normalized;
-  normalized->SetName("NormalizedAverageGeodesicDistance");
-  normalized->SetNumberOfTuples(n);
-  vtkNew<vtkUnsignedCharArray> feature;
-  feature->SetName("FeaturePoint");
-  feature->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const auto k = static_cast<std::size_t>(i);
-    agd->SetValue(i, result.AverageGeodesicDistance[k]);
-    normalized->SetValue(i, result.NormalizedAverageGeodesicDistance[k]);
-    feature->SetValue(i, result.FeaturePoint[k]);
-  }
-  output->GetPointData()->AddArray(agd);
-  output->GetPointData()->AddArray(normalized);
-  output->GetPointData()->AddArray(feature);
-  output->GetPointData()->SetActiveScalars("NormalizedAverageGeodesicDistance");
-}
-
-}
-
 //------------------------------------------------------------------------------
 vtkMeshSegFeaturePoints::vtkMeshSegFeaturePoints()
 {
   // The defaults live in the core, in one place.
   const meshseg::FeaturePointOptions defaults;
-  this->Mode = defaults.Mode == meshseg::AverageGeodesicMode::All ? ALL : SAMPLED;
+  this->Mode = vtkMeshSegInternal::FromCore(defaults.Mode);
   this->NumberOfSamples = defaults.NumberOfSamples;
   this->NumberOfThreads = defaults.NumberOfThreads;
-  this->GeodesicMethod = vtkMeshSegInternal::ToVTKMethod(defaults.Method);
+  this->GeodesicMethod = vtkMeshSegInternal::FromCore(defaults.Method);
 }
 
 //------------------------------------------------------------------------------
@@ -64,11 +30,8 @@ int vtkMeshSegFeaturePoints::ExecuteMesh(
   const meshseg::Points& V = this->PreparedMesh().V;
   const meshseg::Triangles& F = this->PreparedMesh().F;
 
-  meshseg::FeaturePointOptions options;
-  options.Mode = this->Mode == ALL ? meshseg::AverageGeodesicMode::All : meshseg::AverageGeodesicMode::Sampled;
-  options.NumberOfSamples = this->NumberOfSamples;
-  options.NumberOfThreads = this->NumberOfThreads;
-  options.Method = vtkMeshSegInternal::ToCoreMethod(this->GeodesicMethod);
+  const meshseg::FeaturePointOptions options = vtkMeshSegInternal::FeaturePointOptionsOf(
+    this->Mode, this->NumberOfSamples, this->GeodesicMethod, this->NumberOfThreads);
   meshseg::FeaturePointResult result;
   try
   {
@@ -93,11 +56,10 @@ int vtkMeshSegFeaturePoints::ExecuteMesh(
 void vtkMeshSegFeaturePoints::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mode: " << (this->Mode == ALL ? "All" : "Sampled") << "\n";
+  os << indent << "Mode: " << GetFeaturePointModeName(this->Mode) << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
-  const char* methods[] = { "Exact", "Heat", "Dijkstra" };
-  os << indent << "GeodesicMethod: " << methods[this->GeodesicMethod] << "\n";
+  os << indent << "GeodesicMethod: " << GetGeodesicMethodName(this->GeodesicMethod) << "\n";
 }
 
 //------------------------------------------------------------------------------

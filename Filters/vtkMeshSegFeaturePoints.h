@@ -11,11 +11,13 @@
  *
  * Modes:
  * - SAMPLED (default): the integral is taken over a set of source vertices
- *   chosen by geodesic farthest-point sampling (NumberOfSamples), each
- *   weighted by the area of its geodesic Voronoi cell.
+ *   chosen by farthest-point sampling along the edges (NumberOfSamples),
+ *   each weighted by the area of its geodesic Voronoi cell.
  * - ALL: every vertex is a source, as in the paper (O(n^2): small meshes).
  * GeodesicMethod selects the distance (EXACT, HEAT, DIJKSTRA; see
- * vtkMeshSegGeodesicDistance).
+ * vtkMeshSegGeodesicDistance). Each property's meaning and default is
+ * stated once, at the field of meshseg::FeaturePointOptions it sets
+ * (Filters/Core/meshseg/FeaturePoints.h).
  *
  * Output: the input (shallow copy, every array passed through) with the point
  * arrays `AverageGeodesicDistance` (double), `NormalizedAverageGeodesicDistance`
@@ -38,21 +40,10 @@ public:
   vtkTypeMacro(vtkMeshSegFeaturePoints, vtkMeshSegMeshAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum Modes
-  {
-    ALL = 0,
-    SAMPLED = 1
-  };
-  enum GeodesicMethods
-  {
-    EXACT = 0,
-    HEAT = 1,
-    DIJKSTRA = 2
-  };
-
   ///@{
   /**
-   * ALL or SAMPLED (default) sources for the average geodesic distance.
+   * ALL or SAMPLED sources for the average geodesic distance (shared
+   * enumeration FeaturePointModes). Default: meshseg::FeaturePointOptions::Mode.
    */
   vtkSetClampMacro(Mode, int, ALL, SAMPLED);
   vtkGetMacro(Mode, int);
@@ -63,8 +54,8 @@ public:
   ///@{
   /**
    * Number of farthest-point samples in SAMPLED mode, 1 to 100000 (capped at
-   * the number of vertices). The default is the core's (see
-   * meshseg::FeaturePointOptions).
+   * the number of vertices). Meaning and default:
+   * meshseg::FeaturePointOptions::NumberOfSamples.
    */
   vtkSetClampMacro(NumberOfSamples, int, 1, 100000);
   vtkGetMacro(NumberOfSamples, int);
@@ -72,18 +63,22 @@ public:
 
   ///@{
   /**
-   * Geodesic method: EXACT, HEAT or DIJKSTRA. The default is the core's.
+   * Geodesic method: EXACT, HEAT or DIJKSTRA (shared enumeration
+   * GeodesicMethods). Default: meshseg::FeaturePointOptions::Method.
    */
   vtkSetClampMacro(GeodesicMethod, int, EXACT, DIJKSTRA);
   vtkGetMacro(GeodesicMethod, int);
+  void SetGeodesicMethodToExact() { this->SetGeodesicMethod(EXACT); }
+  void SetGeodesicMethodToHeat() { this->SetGeodesicMethod(HEAT); }
+  void SetGeodesicMethodToDijkstra() { this->SetGeodesicMethod(DIJKSTRA); }
   ///@}
 
   ///@{
   /**
-   * Threads of the geodesic solver, 0 to 64: 0 (default) automatic (two on a
-   * machine with two cores or more), 1 none. HEAT factorises its systems and
-   * solves blocks of sample fields concurrently. The result does not depend
-   * on it.
+   * Threads of the geodesic solver, 0 to 64: 0 automatic (two on a machine
+   * with two cores or more), 1 none. HEAT factorises its systems and solves
+   * blocks of sample fields concurrently. The result does not depend on it.
+   * Default: meshseg::FeaturePointOptions::NumberOfThreads.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, 64);
   vtkGetMacro(NumberOfThreads, int);
@@ -97,7 +92,7 @@ protected:
     vtkPolyData* secondOutput) override;
   const char* GetActionDescription() const override;
 
-  int Mode = SAMPLED;
+  int Mode;
   int NumberOfSamples;
   int GeodesicMethod;
   int NumberOfThreads;

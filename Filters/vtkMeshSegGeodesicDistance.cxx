@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegGeodesicDistance.h"
 
-#include "vtkMeshSegInternal.h"
+#include "vtkMeshSegCoreMesh.h"
+#include "vtkMeshSegFilterSupport.h"
 
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 
 vtkStandardNewMacro(vtkMeshSegGeodesicDistance);
 
@@ -70,27 +72,21 @@ int vtkMeshSegGeodesicDistance::ExecuteMesh(
   const meshseg::Triangles& F = this->PreparedMesh().F;
 
   std::vector<meshseg::Index> sources;
-  for (vtkIdType id : this->SourceIds)
+  std::string error;
+  if (!vtkMeshSegInternal::GivenMeshPoints(
+        this->PreparedMesh(), this->SourceIds, input, picked, sources, error))
   {
-    const vtkIdType meshId = this->PreparedMesh().ToMeshPoint(id);
-    if (meshId < 0)
-    {
-      vtkErrorMacro("Source point id " << id << " is out of range [0, "
-                                       << this->PreparedMesh().NumberOfInputPoints << ").");
-      return 0;
-    }
-    sources.push_back(static_cast<meshseg::Index>(meshId));
+    vtkErrorMacro("Source " << error << ".");
+    return 0;
   }
-  std::vector<meshseg::Index> pickedIds;
-  vtkMeshSegInternal::NearestVertices(input, picked, pickedIds);
-  sources.insert(sources.end(), pickedIds.begin(), pickedIds.end());
   if (sources.empty())
   {
     vtkErrorMacro("No source: add source point ids or connect source points to port 1.");
     return 0;
   }
 
-  const meshseg::GeodesicMethod method = vtkMeshSegInternal::ToCoreMethod(this->Method);
+  const meshseg::GeodesicMethod method =
+    vtkMeshSegInternal::ToCore(static_cast<GeodesicMethods>(this->Method));
   std::vector<double> distance;
   std::vector<meshseg::Index> nearest;
   try
@@ -144,8 +140,7 @@ int vtkMeshSegGeodesicDistance::ExecuteMesh(
 void vtkMeshSegGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const char* names[] = { "Exact", "Heat", "Dijkstra" };
-  os << indent << "Method: " << names[this->Method] << "\n";
+  os << indent << "Method: " << GetGeodesicMethodName(this->Method) << "\n";
   os << indent << "SourceIds:";
   for (vtkIdType id : this->SourceIds)
   {

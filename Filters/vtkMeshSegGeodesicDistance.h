@@ -46,16 +46,10 @@ public:
   vtkTypeMacro(vtkMeshSegGeodesicDistance, vtkMeshSegMeshAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum Methods
-  {
-    EXACT = 0,
-    HEAT = 1,
-    DIJKSTRA = 2
-  };
-
   ///@{
   /**
-   * The geodesic method: EXACT (default), HEAT or DIJKSTRA.
+   * The geodesic method: EXACT (default), HEAT or DIJKSTRA (the shared
+   * enumeration GeodesicMethods of vtkMeshSegMeshAlgorithm).
    */
   vtkSetClampMacro(Method, int, EXACT, DIJKSTRA);
   vtkGetMacro(Method, int);

@@ -55,6 +55,50 @@ public:
   vtkTypeMacro(vtkMeshSegMeshAlgorithm, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /**
+   * The method choices of the MeshSeg filters, one enumeration per concept,
+   * shared by every filter with such a property (as vtkAlgorithm's
+   * DesiredOutputPrecision is shared by VTK's filters). Each property also
+   * has SetXToY() helpers, e.g. SetGeodesicMethodToHeat(). The meaning of
+   * each choice is documented in the core (meshseg::GeodesicMethod,
+   * meshseg::AverageGeodesicMode, meshseg::PathMode, meshseg::LengthTerm,
+   * meshseg::ConvexityTest).
+   */
+  enum GeodesicMethods
+  {
+    EXACT = 0,   ///< exact polyhedral geodesics (window propagation)
+    HEAT = 1,    ///< the heat method on the intrinsic Delaunay triangulation
+    DIJKSTRA = 2 ///< shortest paths along edges
+  };
+  enum FeaturePointModes
+  {
+    ALL = 0,    ///< every vertex a source of the average geodesic distance
+    SAMPLED = 1 ///< farthest-point samples weighted by Voronoi areas
+  };
+  enum PathModes
+  {
+    SHORTEST_PATH_THEN_COST = 0, ///< the paper: Dijkstra by length, then D along that path
+    COST_AS_EDGE_WEIGHT = 1      ///< Dijkstra with D's edge cost as weight
+  };
+  enum LengthTerms
+  {
+    PRINTED = 0,           ///< eq. 11 as printed: (1 + |lp - lq|) ||np - nq||
+    SCALED_EDGE_LENGTH = 1 ///< the edge length, stretched by the normal change
+  };
+  enum ConvexityTests
+  {
+    MEAN_CURVATURE = 0, ///< both vertices of non-negative mean curvature
+    SHAPE_INDEX = 1,    ///< both vertices of non-negative shape index
+    DIHEDRAL_ANGLE = 2  ///< the normals diverge along the edge
+  };
+
+  /// The names of the choices ("Exact", "Sampled", ...), for PrintSelf.
+  static const char* GetGeodesicMethodName(int method);
+  static const char* GetFeaturePointModeName(int mode);
+  static const char* GetPathModeName(int mode);
+  static const char* GetLengthTermName(int term);
+  static const char* GetConvexityTestName(int test);
+
   ///@{
   /**
    * Merge points with exactly the same coordinates before computing, so

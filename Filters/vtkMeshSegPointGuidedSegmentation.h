@@ -3,12 +3,18 @@
  * @class   vtkMeshSegPointGuidedSegmentation
  * @brief   The whole point-guided segmentation in one filter (Jiao, Zhang, Wu 2015).
  *
- * Runs, on a surface mesh: two-ring curvatures (vtkMeshSegCurvatures),
- * average geodesic distance and feature points (vtkMeshSegFeaturePoints),
- * seed selection (vtkMeshSegSeedSelection) and the seed-guided segmentation
- * (vtkMeshSegSegmentation). Every parameter of the steps is a property here,
- * with the same name, range and default as in the step's filter; the
- * defaults are the best setting measured on the Princeton benchmark.
+ * Runs the whole method on a surface mesh, once per execution: one cleaning
+ * of the input (vtkMeshSegMeshAlgorithm), one topology, then the stages of
+ * meshseg::RunPipeline (Filters/Core/meshseg/Pipeline.h): two-ring
+ * curvatures, average geodesic distance and feature points, seed selection
+ * and the seed-guided segmentation. The step filters (vtkMeshSegCurvatures,
+ * vtkMeshSegFeaturePoints, vtkMeshSegSeedSelection, vtkMeshSegSegmentation)
+ * compute the same stages one by one, for pipelines that chain them; their
+ * properties are properties here, with the same names and ranges. Each
+ * property's meaning and default is stated once, at the field of the core's
+ * option struct it sets (meshseg::CurvatureOptions, FeaturePointOptions,
+ * SeedOptions, SegmentationOptions); the defaults are the best setting
+ * measured on the Princeton benchmark.
  *
  * Seeds can be given instead of selected: point ids (AddSeedId) or the
  * vertices nearest to the points on input port 1 (for instance points picked
@@ -22,8 +28,10 @@
  * scalars), the point arrays of the steps (curvatures,
  * `AverageGeodesicDistance`, `FeaturePoint`, `SeedId`, `SegmentCost`), and
  * field data `NumberOfSegments`, `SeedPointIds`, `SeedRoles`, and
- * `StageSeconds` (one tuple per stage, named by `StageNames`: curvature,
- * feature points, seeds, segmentation, total).
+ * `StageSeconds` (one tuple per stage, named by `StageNames`: topology,
+ * curvature, feature points (with the geodesic solver's set-up), seeds,
+ * segmentation, total). With given seeds the feature-point arrays are
+ * absent and those two stages take no time.
  * Output port 1: the seeds as vertices (`SeedId`, `SeedRole`), for glyphs.
  *
  * @sa vtkMeshSegCurvatures vtkMeshSegFeaturePoints vtkMeshSegSeedSelection
@@ -45,28 +53,38 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** Curvature step (see vtkMeshSegCurvatures). */
+  /** Curvature (see vtkMeshSegCurvatures; meshseg::CurvatureOptions). */
   vtkSetClampMacro(NumberOfRings, int, 1, 8);
   vtkGetMacro(NumberOfRings, int);
   vtkSetMacro(FitLinearTerms, bool);
   vtkGetMacro(FitLinearTerms, bool);
+  vtkBooleanMacro(FitLinearTerms, bool);
   ///@}
 
   ///@{
-  /** Feature-point step (see vtkMeshSegFeaturePoints): mode 0 all, 1 sampled. */
-  vtkSetClampMacro(FeaturePointMode, int, 0, 1);
+  /**
+   * Feature points (see vtkMeshSegFeaturePoints; meshseg::FeaturePointOptions):
+   * FeaturePointMode ALL or SAMPLED, the number of samples, the threads of the
+   * geodesic solver (0 automatic; no effect on the result) and its method
+   * EXACT, HEAT or DIJKSTRA.
+   */
+  vtkSetClampMacro(FeaturePointMode, int, ALL, SAMPLED);
   vtkGetMacro(FeaturePointMode, int);
+  void SetFeaturePointModeToAll() { this->SetFeaturePointMode(ALL); }
+  void SetFeaturePointModeToSampled() { this->SetFeaturePointMode(SAMPLED); }
   vtkSetClampMacro(NumberOfSamples, int, 1, 100000);
   vtkGetMacro(NumberOfSamples, int);
-  /** Threads of the geodesic solver, 0 (automatic) to 64; no effect on the result. */
   vtkSetClampMacro(NumberOfThreads, int, 0, 64);
   vtkGetMacro(NumberOfThreads, int);
-  vtkSetClampMacro(GeodesicMethod, int, 0, 2);
+  vtkSetClampMacro(GeodesicMethod, int, EXACT, DIJKSTRA);
   vtkGetMacro(GeodesicMethod, int);
+  void SetGeodesicMethodToExact() { this->SetGeodesicMethod(EXACT); }
+  void SetGeodesicMethodToHeat() { this->SetGeodesicMethod(HEAT); }
+  void SetGeodesicMethodToDijkstra() { this->SetGeodesicMethod(DIJKSTRA); }
   ///@}
 
   ///@{
-  /** Seed step (see vtkMeshSegSeedSelection). */
+  /** Seeds (see vtkMeshSegSeedSelection; meshseg::SeedOptions). */
   vtkSetClampMacro(MaximumNumberOfSeeds, int, 1, 1000);
   vtkGetMacro(MaximumNumberOfSeeds, int);
   vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
@@ -75,18 +93,27 @@ public:
   vtkGetMacro(RadiusFactor, double);
   vtkSetMacro(CentreRule, bool);
   vtkGetMacro(CentreRule, bool);
+  vtkBooleanMacro(CentreRule, bool);
+  /** Seeds given by point id instead of selected (with those of port 1). */
   void AddSeedId(vtkIdType id);
   void RemoveAllSeedIds();
   ///@}
 
   ///@{
-  /** Segmentation step (see vtkMeshSegSegmentation). */
-  vtkSetClampMacro(PathMode, int, 0, 1);
+  /** Segmentation (see vtkMeshSegSegmentation; meshseg::SegmentationOptions). */
+  vtkSetClampMacro(PathMode, int, SHORTEST_PATH_THEN_COST, COST_AS_EDGE_WEIGHT);
   vtkGetMacro(PathMode, int);
-  vtkSetClampMacro(LengthTerm, int, 0, 1);
+  void SetPathModeToShortestPathThenCost() { this->SetPathMode(SHORTEST_PATH_THEN_COST); }
+  void SetPathModeToCostAsEdgeWeight() { this->SetPathMode(COST_AS_EDGE_WEIGHT); }
+  vtkSetClampMacro(LengthTerm, int, PRINTED, SCALED_EDGE_LENGTH);
   vtkGetMacro(LengthTerm, int);
-  vtkSetClampMacro(ConvexityTest, int, 0, 2);
+  void SetLengthTermToPrinted() { this->SetLengthTerm(PRINTED); }
+  void SetLengthTermToScaledEdgeLength() { this->SetLengthTerm(SCALED_EDGE_LENGTH); }
+  vtkSetClampMacro(ConvexityTest, int, MEAN_CURVATURE, DIHEDRAL_ANGLE);
   vtkGetMacro(ConvexityTest, int);
+  void SetConvexityTestToMeanCurvature() { this->SetConvexityTest(MEAN_CURVATURE); }
+  void SetConvexityTestToShapeIndex() { this->SetConvexityTest(SHAPE_INDEX); }
+  void SetConvexityTestToDihedralAngle() { this->SetConvexityTest(DIHEDRAL_ANGLE); }
   vtkSetClampMacro(ConvexLengthWeight, double, 0.0, 100.0);
   vtkGetMacro(ConvexLengthWeight, double);
   vtkSetClampMacro(ConvexAngleWeight, double, 0.0, 100.0);

@@ -1,50 +1,28 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegSeedSelection.h"
 
-#include "vtkMeshSegInternal.h"
+#include "vtkMeshSegCoreMesh.h"
+#include "vtkMeshSegFilterSupport.h"
+#include "vtkMeshSegOutputArrays.h"
 
-#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
-#include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkStringArray.h"
 
 #include "meshseg/FeaturePoints.h"
 #include "meshseg/Seeds.h"
 #include "meshseg/Topology.h"
 
 #include <algorithm>
+#include <string>
 #include <unordered_set>
 
 vtkStandardNewMacro(vtkMeshSegSeedSelection);
-
-namespace
-{
-const char* RoleName(meshseg::SeedRole role)
-{
-  switch (role)
-  {
-    case meshseg::SeedRole::Centre:
-      return "centre";
-    case meshseg::SeedRole::Basic:
-      return "basic";
-    case meshseg::SeedRole::Lucky:
-      return "lucky";
-    case meshseg::SeedRole::User:
-      break;
-  }
-  return "user";
-}
-}
 
 //------------------------------------------------------------------------------
 vtkMeshSegSeedSelection::vtkMeshSegSeedSelection()
@@ -52,15 +30,11 @@ vtkMeshSegSeedSelection::vtkMeshSegSeedSelection()
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
   // The defaults live in the core, in one place.
-  const meshseg::SeedOptions seeds;
-  this->MaximumNumberOfSeeds = seeds.MaximumNumberOfSeeds;
-  this->Radius = seeds.Radius;
-  this->RadiusFactor = seeds.RadiusFactor;
-  this->CentreRule = seeds.CentreRule;
+  vtkMeshSegInternal::SetSeedOptions(this, meshseg::SeedOptions());
   const meshseg::FeaturePointOptions features;
-  this->FeaturePointMode = features.Mode == meshseg::AverageGeodesicMode::All ? 0 : 1;
+  this->FeaturePointMode = vtkMeshSegInternal::FromCore(features.Mode);
   this->NumberOfSamples = features.NumberOfSamples;
-  this->GeodesicMethod = vtkMeshSegInternal::ToVTKMethod(features.Method);
+  this->GeodesicMethod = vtkMeshSegInternal::FromCore(features.Method);
 }
 
 //------------------------------------------------------------------------------
@@ -102,24 +76,16 @@ int vtkMeshSegSeedSelection::ExecuteMesh(
 
   // User seeds skip the automatic selection.
   meshseg::SeedResult result;
-  std::unordered_set<meshseg::Index> seen;
-  for (vtkIdType id : this->SeedIds)
+  std::vector<meshseg::Index> given;
+  std::string error;
+  if (!vtkMeshSegInternal::GivenMeshPoints(
+        this->PreparedMesh(), this->SeedIds, input, picked, given, error))
   {
-    const vtkIdType meshId = this->PreparedMesh().ToMeshPoint(id);
-    if (meshId < 0)
-    {
-      vtkErrorMacro("Seed point id " << id << " is out of range [0, "
-                                     << this->PreparedMesh().NumberOfInputPoints << ").");
-      return 0;
-    }
-    if (seen.insert(static_cast<meshseg::Index>(meshId)).second)
-    {
-      result.Seeds.push_back(static_cast<meshseg::Index>(meshId));
-    }
+    vtkErrorMacro("Seed " << error << ".");
+    return 0;
   }
-  std::vector<meshseg::Index> pickedIds;
-  vtkMeshSegInternal::NearestVertices(input, picked, pickedIds);
-  for (meshseg::Index id : pickedIds)
+  std::unordered_set<meshseg::Index> seen;
+  for (meshseg::Index id : given)
   {
     if (seen.insert(id).second)
     {
@@ -150,22 +116,16 @@ int vtkMeshSegSeedSelection::ExecuteMesh(
       }
       else
       {
-        meshseg::FeaturePointOptions fo;
-        fo.Mode = this->FeaturePointMode == 0 ? meshseg::AverageGeodesicMode::All
-                                              : meshseg::AverageGeodesicMode::Sampled;
-        fo.NumberOfSamples = this->NumberOfSamples;
-        fo.Method = vtkMeshSegInternal::ToCoreMethod(this->GeodesicMethod);
+        const meshseg::FeaturePointOptions fo = vtkMeshSegInternal::FeaturePointOptionsOf(
+          this->FeaturePointMode, this->NumberOfSamples, this->GeodesicMethod,
+          meshseg::FeaturePointOptions().NumberOfThreads);
         meshseg::FeaturePointResult fp =
           meshseg::ComputeFeaturePoints(V, F, fo, vtkMeshSegInternal::MakeProgress(this, 0.0, 0.8));
         agd = std::move(fp.AverageGeodesicDistance);
         feature = std::move(fp.FeaturePoint);
       }
       const meshseg::TriMeshTopology topology(V, F);
-      meshseg::SeedOptions so;
-      so.MaximumNumberOfSeeds = this->MaximumNumberOfSeeds;
-      so.Radius = this->Radius;
-      so.RadiusFactor = this->RadiusFactor;
-      so.CentreRule = this->CentreRule;
+      const meshseg::SeedOptions so = vtkMeshSegInternal::SeedOptionsOf(this);
       // The curvatures of the pipeline (vtkMeshSegCurvatures) when present:
       // the centre rule then uses the same fit as the segmentation.
       std::vector<double> kmin;
@@ -195,48 +155,7 @@ int vtkMeshSegSeedSelection::ExecuteMesh(
   }
 
   output->ShallowCopy(input);
-  vtkNew<vtkIntArray> seedId;
-  seedId->SetName("SeedId");
-  seedId->SetNumberOfTuples(n);
-  seedId->FillValue(-1);
-  vtkNew<vtkIdTypeArray> seedPointIds;
-  seedPointIds->SetName("SeedPointIds");
-  vtkNew<vtkStringArray> seedRoles;
-  seedRoles->SetName("SeedRoles");
-
-  vtkNew<vtkPoints> seedPoints;
-  seedPoints->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> verts;
-  vtkNew<vtkIntArray> seedIdOut;
-  seedIdOut->SetName("SeedId");
-  vtkNew<vtkIntArray> roleOut;
-  roleOut->SetName("SeedRole");
-  vtkNew<vtkIdTypeArray> original;
-  original->SetName("vtkOriginalPointIds");
-  for (std::size_t k = 0; k < result.Seeds.size(); ++k)
-  {
-    const vtkIdType id = result.Seeds[k];
-    seedId->SetValue(id, static_cast<int>(k));
-    seedPointIds->InsertNextValue(id);
-    seedRoles->InsertNextValue(RoleName(result.Roles[k]));
-    double p[3];
-    input->GetPoint(id, p);
-    verts->InsertNextCell(1);
-    verts->InsertCellPoint(seedPoints->InsertNextPoint(p));
-    seedIdOut->InsertNextValue(static_cast<int>(k));
-    roleOut->InsertNextValue(static_cast<int>(result.Roles[k]));
-    original->InsertNextValue(id);
-  }
-  output->GetPointData()->AddArray(seedId);
-  output->GetFieldData()->AddArray(seedPointIds);
-  output->GetFieldData()->AddArray(seedRoles);
-
-  seedsOutput->SetPoints(seedPoints);
-  seedsOutput->SetVerts(verts);
-  seedsOutput->GetPointData()->AddArray(seedIdOut);
-  seedsOutput->GetPointData()->AddArray(roleOut);
-  seedsOutput->GetPointData()->AddArray(original);
-  seedsOutput->GetPointData()->SetActiveScalars("SeedRole");
+  vtkMeshSegInternal::AddSeedArrays(output, seedsOutput, result);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -245,13 +164,10 @@ int vtkMeshSegSeedSelection::ExecuteMesh(
 void vtkMeshSegSeedSelection::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "MaximumNumberOfSeeds: " << this->MaximumNumberOfSeeds << "\n";
-  os << indent << "Radius: " << this->Radius << "\n";
-  os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
-  os << indent << "CentreRule: " << (this->CentreRule ? "On" : "Off") << "\n";
-  os << indent << "FeaturePointMode: " << (this->FeaturePointMode == 0 ? "All" : "Sampled") << "\n";
+  vtkMeshSegInternal::PrintSeedOptions(this, os, indent);
+  os << indent << "FeaturePointMode: " << GetFeaturePointModeName(this->FeaturePointMode) << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
-  os << indent << "GeodesicMethod: " << this->GeodesicMethod << "\n";
+  os << indent << "GeodesicMethod: " << GetGeodesicMethodName(this->GeodesicMethod) << "\n";
   os << indent << "SeedIds:";
   for (vtkIdType id : this->SeedIds)
   {

@@ -12,7 +12,9 @@
  *   MaximumNumberOfSeeds or no candidate is left;
  * - the centre itself when it lies in a part of its own (CentreRule; see
  *   meshseg::SelectSeeds for the test used).
- * Each connected component gets its own centre and seeds.
+ * Each connected component gets its own centre and seeds. Each property's
+ * meaning and default is stated once, at the field of meshseg::SeedOptions
+ * (or FeaturePointOptions) it sets (Filters/Core/meshseg/Seeds.h).
  *
  * The input should carry `AverageGeodesicDistance` and `FeaturePoint` (from
  * vtkMeshSegFeaturePoints); when either is absent they are computed with this
@@ -51,7 +53,7 @@ public:
   ///@{
   /**
    * Upper limit of the number of automatic seeds (all components together),
-   * 1 to 1000. The default is the core's (meshseg::SeedOptions).
+   * 1 to 1000. Meaning and default: meshseg::SeedOptions::MaximumNumberOfSeeds.
    */
   vtkSetClampMacro(MaximumNumberOfSeeds, int, 1, 1000);
   vtkGetMacro(MaximumNumberOfSeeds, int);
@@ -59,8 +61,8 @@ public:
 
   ///@{
   /**
-   * The filter radius R of eq. 6 as an absolute length. 0 (default): use
-   * RadiusFactor times the bounding-box diagonal.
+   * The filter radius R of eq. 6 as an absolute length; 0: use RadiusFactor.
+   * Default: meshseg::SeedOptions::Radius.
    */
   vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Radius, double);
@@ -68,8 +70,10 @@ public:
 
   ///@{
   /**
-   * R as a fraction of the bounding-box diagonal, used when Radius is 0,
-   * 0 to 1. The default is the core's.
+   * When Radius is 0, R = RadiusFactor times the size of the connected
+   * component (twice the largest distance of its vertices from their
+   * area-weighted centroid), 0 to 1. Meaning and default:
+   * meshseg::SeedOptions::RadiusFactor.
    */
   vtkSetClampMacro(RadiusFactor, double, 0.0, 1.0);
   vtkGetMacro(RadiusFactor, double);
@@ -77,7 +81,8 @@ public:
 
   ///@{
   /**
-   * Add the centre as a seed when it lies in a part of its own. Default on.
+   * Add the centre as a seed when it lies in a part of its own. Default:
+   * meshseg::SeedOptions::CentreRule.
    */
   vtkSetMacro(CentreRule, bool);
   vtkGetMacro(CentreRule, bool);
@@ -87,15 +92,22 @@ public:
   ///@{
   /**
    * How AverageGeodesicDistance / FeaturePoint are computed when the input
-   * lacks them (see vtkMeshSegFeaturePoints): mode 0 all, 1 sampled; number
-   * of samples; geodesic method 0 exact, 1 heat, 2 Dijkstra.
+   * lacks them (see vtkMeshSegFeaturePoints): FeaturePointMode ALL or
+   * SAMPLED, the number of samples, and the geodesic method EXACT, HEAT or
+   * DIJKSTRA (the shared enumerations of vtkMeshSegMeshAlgorithm). Defaults:
+   * meshseg::FeaturePointOptions.
    */
-  vtkSetClampMacro(FeaturePointMode, int, 0, 1);
+  vtkSetClampMacro(FeaturePointMode, int, ALL, SAMPLED);
   vtkGetMacro(FeaturePointMode, int);
+  void SetFeaturePointModeToAll() { this->SetFeaturePointMode(ALL); }
+  void SetFeaturePointModeToSampled() { this->SetFeaturePointMode(SAMPLED); }
   vtkSetClampMacro(NumberOfSamples, int, 1, 100000);
   vtkGetMacro(NumberOfSamples, int);
-  vtkSetClampMacro(GeodesicMethod, int, 0, 2);
+  vtkSetClampMacro(GeodesicMethod, int, EXACT, DIJKSTRA);
   vtkGetMacro(GeodesicMethod, int);
+  void SetGeodesicMethodToExact() { this->SetGeodesicMethod(EXACT); }
+  void SetGeodesicMethodToHeat() { this->SetGeodesicMethod(HEAT); }
+  void SetGeodesicMethodToDijkstra() { this->SetGeodesicMethod(DIJKSTRA); }
   ///@}
 
   ///@{

@@ -1,16 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegSegmentation.h"
 
-#include "vtkMeshSegInternal.h"
+#include "vtkMeshSegCoreMesh.h"
+#include "vtkMeshSegFilterSupport.h"
+#include "vtkMeshSegOutputArrays.h"
 
-#include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -20,37 +17,13 @@
 #include "meshseg/Topology.h"
 
 #include <algorithm>
-#include <numeric>
 #include <cmath>
-#include <limits>
 #include <utility>
 
 vtkStandardNewMacro(vtkMeshSegSegmentation);
 
 namespace
 {
-void FromCore(const meshseg::SegmentationOptions& o, vtkMeshSegSegmentation* self)
-{
-  self->SetPathMode(o.Path == meshseg::PathMode::ShortestPathThenCost
-      ? vtkMeshSegSegmentation::SHORTEST_PATH_THEN_COST
-      : vtkMeshSegSegmentation::COST_AS_EDGE_WEIGHT);
-  self->SetLengthTerm(o.Length == meshseg::LengthTerm::Printed ? vtkMeshSegSegmentation::PRINTED
-                                                               : vtkMeshSegSegmentation::SCALED_EDGE_LENGTH);
-  self->SetConvexityTest(o.Convexity == meshseg::ConvexityTest::MeanCurvature
-      ? vtkMeshSegSegmentation::MEAN_CURVATURE
-      : (o.Convexity == meshseg::ConvexityTest::ShapeIndex ? vtkMeshSegSegmentation::SHAPE_INDEX
-                                                           : vtkMeshSegSegmentation::DIHEDRAL_ANGLE));
-  self->SetConvexLengthWeight(o.ConvexLengthWeight);
-  self->SetConvexAngleWeight(o.ConvexAngleWeight);
-  self->SetConcaveLengthWeight(o.ConcaveLengthWeight);
-  self->SetConcaveAngleWeight(o.ConcaveAngleWeight);
-  self->SetCurvatureWeight(o.CurvatureWeight);
-  self->SetMinimumSegmentAreaFraction(o.MinimumSegmentAreaFraction);
-  self->SetConcaveCreaseFactor(o.ConcaveCreaseFactor);
-  self->SetMergeConcavityThreshold(o.MergeConcavityThreshold);
-  self->SetMergeNeckRatio(o.MergeNeckRatio);
-}
-
 /// Reads point array `name` into `out` (#V values); false when absent.
 bool ReadPointArray(vtkPolyData* input, const char* name, std::vector<double>& out)
 {
@@ -72,13 +45,13 @@ bool ReadPointArray(vtkPolyData* input, const char* name, std::vector<double>& o
 vtkMeshSegSegmentation::vtkMeshSegSegmentation()
 {
   // The defaults live in the core, in one place.
-  FromCore(meshseg::SegmentationOptions(), this);
+  vtkMeshSegInternal::SetSegmentationOptions(this, meshseg::SegmentationOptions());
 }
 
 //------------------------------------------------------------------------------
 void vtkMeshSegSegmentation::SetToPaperLiteral()
 {
-  FromCore(meshseg::SegmentationOptions::PaperLiteral(), this);
+  vtkMeshSegInternal::SetSegmentationOptions(this, meshseg::SegmentationOptions::PaperLiteral());
 }
 
 //------------------------------------------------------------------------------
@@ -93,8 +66,6 @@ int vtkMeshSegSegmentation::ExecuteMesh(
   }
   const meshseg::Points& V = this->PreparedMesh().V;
   const meshseg::Triangles& F = this->PreparedMesh().F;
-  std::vector<vtkIdType> triangleCell(static_cast<std::size_t>(F.rows()));
-  std::iota(triangleCell.begin(), triangleCell.end(), vtkIdType(0));
   // Seeds in SeedId order.
   std::vector<std::pair<double, meshseg::Index>> order;
   for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
@@ -117,24 +88,7 @@ int vtkMeshSegSegmentation::ExecuteMesh(
     return 0;
   }
 
-  meshseg::SegmentationOptions options;
-  options.Path = this->PathMode == SHORTEST_PATH_THEN_COST ? meshseg::PathMode::ShortestPathThenCost
-                                                           : meshseg::PathMode::CostAsEdgeWeight;
-  options.Length = this->LengthTerm == PRINTED ? meshseg::LengthTerm::Printed
-                                               : meshseg::LengthTerm::ScaledEdgeLength;
-  options.Convexity = this->ConvexityTest == MEAN_CURVATURE
-    ? meshseg::ConvexityTest::MeanCurvature
-    : (this->ConvexityTest == SHAPE_INDEX ? meshseg::ConvexityTest::ShapeIndex
-                                          : meshseg::ConvexityTest::DihedralAngle);
-  options.ConvexLengthWeight = this->ConvexLengthWeight;
-  options.ConvexAngleWeight = this->ConvexAngleWeight;
-  options.ConcaveLengthWeight = this->ConcaveLengthWeight;
-  options.ConcaveAngleWeight = this->ConcaveAngleWeight;
-  options.CurvatureWeight = this->CurvatureWeight;
-  options.MinimumSegmentAreaFraction = this->MinimumSegmentAreaFraction;
-  options.ConcaveCreaseFactor = this->ConcaveCreaseFactor;
-  options.MergeConcavityThreshold = this->MergeConcavityThreshold;
-  options.MergeNeckRatio = this->MergeNeckRatio;
+  const meshseg::SegmentationOptions options = vtkMeshSegInternal::SegmentationOptionsOf(this);
 
   meshseg::SegmentationResult result;
   try
@@ -173,8 +127,7 @@ int vtkMeshSegSegmentation::ExecuteMesh(
   }
 
   output->ShallowCopy(input);
-  vtkMeshSegInternal::AddSegmentArrays(output, V, F, triangleCell, result.VertexLabels,
-    result.FaceLabels, result.NumberOfSegments, &result.Cost);
+  vtkMeshSegInternal::AddSegmentArrays(output, result);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -183,18 +136,7 @@ int vtkMeshSegSegmentation::ExecuteMesh(
 void vtkMeshSegSegmentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "PathMode: " << this->PathMode << "\n";
-  os << indent << "LengthTerm: " << this->LengthTerm << "\n";
-  os << indent << "ConvexityTest: " << this->ConvexityTest << "\n";
-  os << indent << "ConvexLengthWeight: " << this->ConvexLengthWeight << "\n";
-  os << indent << "ConvexAngleWeight: " << this->ConvexAngleWeight << "\n";
-  os << indent << "ConcaveLengthWeight: " << this->ConcaveLengthWeight << "\n";
-  os << indent << "ConcaveAngleWeight: " << this->ConcaveAngleWeight << "\n";
-  os << indent << "CurvatureWeight: " << this->CurvatureWeight << "\n";
-  os << indent << "MinimumSegmentAreaFraction: " << this->MinimumSegmentAreaFraction << "\n";
-  os << indent << "ConcaveCreaseFactor: " << this->ConcaveCreaseFactor << "\n";
-  os << indent << "MergeConcavityThreshold: " << this->MergeConcavityThreshold << "\n";
-  os << indent << "MergeNeckRatio: " << this->MergeNeckRatio << "\n";
+  vtkMeshSegInternal::PrintSegmentationOptions(this, os, indent);
 }
 
 //------------------------------------------------------------------------------

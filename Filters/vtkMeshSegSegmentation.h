@@ -50,46 +50,47 @@ public:
   vtkTypeMacro(vtkMeshSegSegmentation, vtkMeshSegMeshAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum PathModes
-  {
-    SHORTEST_PATH_THEN_COST = 0, ///< the paper: Dijkstra by length, then D along that path
-    COST_AS_EDGE_WEIGHT = 1      ///< Dijkstra with D's edge cost as weight
-  };
-  enum LengthTerms
-  {
-    PRINTED = 0,           ///< eq. 11 as printed: (1 + |lp - lq|) ||np - nq||
-    SCALED_EDGE_LENGTH = 1 ///< the edge length, stretched by the normal change
-  };
-  enum ConvexityTests
-  {
-    MEAN_CURVATURE = 0,
-    SHAPE_INDEX = 1,
-    DIHEDRAL_ANGLE = 2
-  };
-
   ///@{
-  /** How the path of eq. 10 is chosen. Default: the core's. */
+  /**
+   * How the path of eq. 10 is chosen (shared enumeration PathModes).
+   * Meaning and default: meshseg::SegmentationOptions::Path.
+   */
   vtkSetClampMacro(PathMode, int, SHORTEST_PATH_THEN_COST, COST_AS_EDGE_WEIGHT);
   vtkGetMacro(PathMode, int);
-  ///@}
-
-  ///@{
-  /** Which length term (eq. 11) is used. Default: the core's. */
-  vtkSetClampMacro(LengthTerm, int, PRINTED, SCALED_EDGE_LENGTH);
-  vtkGetMacro(LengthTerm, int);
-  ///@}
-
-  ///@{
-  /** What makes an edge convex for the choice of w1, w2. Default: the core's. */
-  vtkSetClampMacro(ConvexityTest, int, MEAN_CURVATURE, DIHEDRAL_ANGLE);
-  vtkGetMacro(ConvexityTest, int);
+  void SetPathModeToShortestPathThenCost() { this->SetPathMode(SHORTEST_PATH_THEN_COST); }
+  void SetPathModeToCostAsEdgeWeight() { this->SetPathMode(COST_AS_EDGE_WEIGHT); }
   ///@}
 
   ///@{
   /**
-   * The weights, each 0 to 100: w1 and w2 for convex edges (paper 0.3-0.5),
-   * for other edges (paper 0.01-0.1), and w3 (paper 0.01). Defaults: the
-   * core's.
+   * Which length term (eq. 11) is used (shared enumeration LengthTerms).
+   * Meaning and default: meshseg::SegmentationOptions::Length.
+   */
+  vtkSetClampMacro(LengthTerm, int, PRINTED, SCALED_EDGE_LENGTH);
+  vtkGetMacro(LengthTerm, int);
+  void SetLengthTermToPrinted() { this->SetLengthTerm(PRINTED); }
+  void SetLengthTermToScaledEdgeLength() { this->SetLengthTerm(SCALED_EDGE_LENGTH); }
+  ///@}
+
+  ///@{
+  /**
+   * What makes an edge convex for the choice of w1, w2 (shared enumeration
+   * ConvexityTests). Meaning and default:
+   * meshseg::SegmentationOptions::Convexity.
+   */
+  vtkSetClampMacro(ConvexityTest, int, MEAN_CURVATURE, DIHEDRAL_ANGLE);
+  vtkGetMacro(ConvexityTest, int);
+  void SetConvexityTestToMeanCurvature() { this->SetConvexityTest(MEAN_CURVATURE); }
+  void SetConvexityTestToShapeIndex() { this->SetConvexityTest(SHAPE_INDEX); }
+  void SetConvexityTestToDihedralAngle() { this->SetConvexityTest(DIHEDRAL_ANGLE); }
+  ///@}
+
+  ///@{
+  /**
+   * The weights of eq. 10, each 0 to 100: w1 and w2 for convex edges, w1 and
+   * w2 for the other edges, and w3. Meanings and defaults (measured against
+   * the paper's ranges): meshseg::SegmentationOptions::ConvexLengthWeight and
+   * the fields after it.
    */
   vtkSetClampMacro(ConvexLengthWeight, double, 0.0, 100.0);
   vtkGetMacro(ConvexLengthWeight, double);
@@ -106,7 +107,8 @@ public:
   ///@{
   /**
    * Segments below this fraction of their component's area are merged into
-   * a neighbour, 0 (off) to 0.5. Default: the core's.
+   * a neighbour, 0 (off) to 0.5. Meaning and default:
+   * meshseg::SegmentationOptions::MinimumSegmentAreaFraction.
    */
   vtkSetClampMacro(MinimumSegmentAreaFraction, double, 0.0, 0.5);
   vtkGetMacro(MinimumSegmentAreaFraction, double);
@@ -118,7 +120,9 @@ public:
    * 1000); the concavity (radians, 0 off, up to 3.2) below which the shared
    * boundary of two segments makes them merge; and the neck guard of that
    * merge: no merge when the boundary is shorter than MergeNeckRatio times the
-   * square root of the smaller segment's area (0 off). Defaults: the core's.
+   * square root of the smaller segment's area (0 off, up to 1000). Meanings
+   * and defaults: meshseg::SegmentationOptions::ConcaveCreaseFactor,
+   * MergeConcavityThreshold and MergeNeckRatio.
    */
   vtkSetClampMacro(ConcaveCreaseFactor, double, 0.0, 1000.0);
   vtkGetMacro(ConcaveCreaseFactor, double);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegSegmentationMetrics.h"
 
-#include "vtkMeshSegInternal.h"
+#include "vtkMeshSegCoreMesh.h"
 
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"

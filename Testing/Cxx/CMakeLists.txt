@@ -5,7 +5,7 @@ vtk_add_test_cxx(MeshSegFiltersCxxTests tests
   TestOFFReader.cxx,NO_VALID
   TestGeometryFilters.cxx,NO_VALID
   TestSegmentationFilters.cxx,NO_VALID
-  TestDistributedMerge.cxx,NO_VALID
+  TestDistributedMesh.cxx,NO_VALID
   TestConcurrentFilters.cxx,NO_VALID
   TestOFFReaderRender.cxx
   TestCurvaturesRender.cxx
@@ -15,9 +15,8 @@ vtk_add_test_cxx(MeshSegFiltersCxxTests tests
   )
 vtk_test_cxx_executable(MeshSegFiltersCxxTests tests
   RENDERING_FACTORY)
-# TestDistributedMerge calls the module's private helpers (vtkMeshSegInternal.h),
-# whose header needs the core's include paths (no core code is linked in).
-target_link_libraries(MeshSegFiltersCxxTests PRIVATE MeshSegCore)
+# TestDistributedMesh calls a private class of the module
+# (vtkMeshSegDistributedMesh.h, found through the module's include path).
 # The bundled meshes and scratch files are passed by path.
 foreach (_t IN ITEMS TestOFFReader TestGeometryFilters TestSegmentationFilters TestConcurrentFilters TestOFFReaderRender TestCurvaturesRender TestGeodesicDistanceRender TestPointGuidedSegmentationRender TestSeedSelectionRender)
   set_property(TEST "MeshSeg::FiltersCxx-${_t}" APPEND PROPERTY

@@ -6,6 +6,7 @@
 #include "MeshSegTestCheck.h"
 #include "MeshSegTestRender.h"
 
+#include "vtkMeshSegCurvatures.h"
 #include "vtkMeshSegFeaturePoints.h"
 #include "vtkMeshSegPointGuidedSegmentation.h"
 #include "vtkMeshSegSeedSelection.h"
@@ -26,6 +27,7 @@
 #include "vtkTestErrorObserver.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
@@ -48,6 +50,28 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const char* name)
   tag->FillValue(3);
   mesh->GetCellData()->AddArray(tag);
   return mesh;
+}
+
+/// Both arrays exist and hold the same values (NaN equal to NaN).
+bool SameValues(vtkDataArray* a, vtkDataArray* b)
+{
+  if (!a || !b || a->GetNumberOfTuples() != b->GetNumberOfTuples() ||
+    a->GetNumberOfComponents() != b->GetNumberOfComponents())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+    {
+      const double x = a->GetComponent(i, c), y = b->GetComponent(i, c);
+      if (!(x == y || (std::isnan(x) && std::isnan(y))))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 /// Labels 0..k-1 without gaps, every cell labelled, each segment connected
@@ -189,7 +213,20 @@ void TestSegmentation()
   vtkDataArray* n = out->GetFieldData()->GetArray("NumberOfSegments");
   CHECK(n && static_cast<int>(n->GetTuple1(0)) == k, "NumberOfSegments field");
   vtkDataArray* seconds = out->GetFieldData()->GetArray("StageSeconds");
-  CHECK(seconds && seconds->GetNumberOfTuples() == 5, "StageSeconds has 4 stages and the total");
+  auto* stageNames = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("StageNames"));
+  const char* expectedStages[] = { "topology", "curvature", "feature points", "seeds",
+    "segmentation", "total" };
+  CHECK(seconds && stageNames && seconds->GetNumberOfTuples() == 6 &&
+      stageNames->GetNumberOfValues() == 6,
+    "StageSeconds has 5 stages and the total");
+  double stageSum = 0.0;
+  for (vtkIdType i = 0; seconds && stageNames && i < 6 && i < stageNames->GetNumberOfValues(); ++i)
+  {
+    CHECK(stageNames->GetValue(i) == expectedStages[i], "stage " << i << " is " << expectedStages[i]);
+    CHECK(seconds->GetTuple1(i) >= 0.0, "stage seconds are not negative");
+    stageSum += i < 5 ? seconds->GetTuple1(i) : 0.0;
+  }
+  CHECK(seconds && seconds->GetTuple1(5) >= stageSum, "the total covers the stages");
 
   // Deterministic.
   vtkNew<vtkMeshSegPointGuidedSegmentation> again;
@@ -217,6 +254,34 @@ void TestSegmentation()
     same = a->GetTuple1(c) == s->GetTuple1(c);
   }
   CHECK(same, "the chained steps give the one-shot filter's labels");
+
+  // The four step filters chained give every array of the one-shot filter,
+  // value for value.
+  vtkNew<vtkMeshSegCurvatures> chainCurvatures;
+  chainCurvatures->SetInputData(mesh);
+  vtkNew<vtkMeshSegFeaturePoints> chainFeatures;
+  chainFeatures->SetInputConnection(chainCurvatures->GetOutputPort());
+  vtkNew<vtkMeshSegSeedSelection> chainSeeds;
+  chainSeeds->SetInputConnection(chainFeatures->GetOutputPort());
+  vtkNew<vtkMeshSegSegmentation> chainSegmentation;
+  chainSegmentation->SetInputConnection(chainSeeds->GetOutputPort());
+  chainSegmentation->Update();
+  vtkPolyData* chained = chainSegmentation->GetOutput();
+  for (const char* name : { "MinimumCurvature", "MaximumCurvature", "MeanCurvature",
+         "GaussCurvature", "AbsoluteCurvature", "ShapeIndex", "AverageGeodesicDistance",
+         "NormalizedAverageGeodesicDistance", "FeaturePoint", "SeedId", "SegmentId",
+         "SegmentCost" })
+  {
+    CHECK(SameValues(out->GetPointData()->GetArray(name), chained->GetPointData()->GetArray(name)),
+      "point array " << name << " of the chained steps equals the one-shot filter's");
+  }
+  CHECK(SameValues(out->GetCellData()->GetArray("SegmentId"), chained->GetCellData()->GetArray("SegmentId")),
+    "cell SegmentId of the chained steps equals the one-shot filter's");
+  for (const char* name : { "SeedPointIds", "NumberOfSegments" })
+  {
+    CHECK(SameValues(out->GetFieldData()->GetArray(name), chained->GetFieldData()->GetArray(name)),
+      "field array " << name << " of the chained steps equals the one-shot filter's");
+  }
 
   // Polygons: the output keeps the input's 6 quads, one label each.
   auto cube = ReadMesh("quadcube.off");

@@ -31,4 +31,28 @@ reader.Update()
 assert errors, "no error event for an out-of-range index"
 assert reader.GetOutput().GetNumberOfPoints() == 0
 
+# One enumeration per method choice, shared by the filters (inherited from
+# vtkMeshSegMeshAlgorithm), and SetXToY helpers for each such property.
+for cls in (meshseg.vtkMeshSegGeodesicDistance, meshseg.vtkMeshSegFeaturePoints,
+            meshseg.vtkMeshSegSeedSelection, meshseg.vtkMeshSegPointGuidedSegmentation):
+    assert (cls.EXACT, cls.HEAT, cls.DIJKSTRA) == (0, 1, 2), cls
+helpers = {
+    meshseg.vtkMeshSegFeaturePoints: [("GeodesicMethod", "Exact", 0), ("GeodesicMethod", "Dijkstra", 2),
+                                      ("Mode", "All", 0), ("Mode", "Sampled", 1)],
+    meshseg.vtkMeshSegSeedSelection: [("GeodesicMethod", "Heat", 1), ("FeaturePointMode", "All", 0)],
+    meshseg.vtkMeshSegSegmentation: [("PathMode", "ShortestPathThenCost", 0), ("LengthTerm", "Printed", 0),
+                                     ("ConvexityTest", "ShapeIndex", 1)],
+    meshseg.vtkMeshSegPointGuidedSegmentation: [
+        ("GeodesicMethod", "Dijkstra", 2), ("FeaturePointMode", "All", 0),
+        ("PathMode", "ShortestPathThenCost", 0), ("PathMode", "CostAsEdgeWeight", 1),
+        ("LengthTerm", "Printed", 0), ("LengthTerm", "ScaledEdgeLength", 1),
+        ("ConvexityTest", "MeanCurvature", 0), ("ConvexityTest", "DihedralAngle", 2)],
+}
+for cls, calls in helpers.items():
+    obj = cls()
+    for prop, choice, value in calls:
+        getattr(obj, "Set%sTo%s" % (prop, choice))()
+        assert getattr(obj, "Get" + prop)() == value, (cls, prop, choice)
+assert meshseg.vtkMeshSegSegmentation.GetConvexityTestName(meshseg.vtkMeshSegSegmentation.SHAPE_INDEX) == "ShapeIndex"
+
 print("meshseg", meshseg.__version__, "from", os.path.dirname(meshseg.__file__), "python", sys.version.split()[0])

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tests the merge of a distributed mesh's pieces and the return of the
-// results to each piece (vtkMeshSegInternal::MergePieces, PieceArrays and
-// AddPieceArrays, which the filters use under MPI), without MPI: a sphere is
+// results to each piece (vtkMeshSegDistributedMesh::MergePieces, PieceArrays
+// and AddPieceArrays, the steps of its Execute, which the filters run under
+// MPI), without MPI: a sphere is
 // split into two pieces that share their boundary points, are numbered in
 // another order and carry ghost copies of some of the other piece's cells.
 #include "vtkMeshSegCurvatures.h"
-#include "vtkMeshSegInternal.h"
+#include "vtkMeshSegDistributedMesh.h"
 
 #include "MeshSegTestCheck.h"
 
@@ -178,9 +179,9 @@ void TestWithIds(vtkPolyData* mesh)
     "the pieces have ghost cells");
   // Null and empty pieces (ranks without data) are allowed anywhere.
   vtkNew<vtkPolyData> empty;
-  std::vector<vtkMeshSegInternal::PieceMap> maps;
+  std::vector<vtkMeshSegDistributedMesh::PieceMap> maps;
   vtkSmartPointer<vtkPolyData> merged =
-    vtkMeshSegInternal::MergePieces({ nullptr, pieces[1], empty, pieces[0] }, maps);
+    vtkMeshSegDistributedMesh::MergePieces({ nullptr, pieces[1], empty, pieces[0] }, maps);
   CHECK(maps.size() == 4 && maps[0].Points.empty() && maps[2].Points.empty(), "maps per piece");
   CHECK(merged->GetNumberOfPoints() == mesh->GetNumberOfPoints(), "points merged by global id");
   CHECK(merged->GetNumberOfCells() == mesh->GetNumberOfCells(), "ghost cells left out");
@@ -238,11 +239,11 @@ void TestWithIds(vtkPolyData* mesh)
   {
     vtkPolyData* piece = pieces[r == 3 ? 0 : 1];
     vtkNew<vtkPolyData> carrier;
-    vtkMeshSegInternal::PieceArrays(merged, result, maps[r], carrier);
+    vtkMeshSegDistributedMesh::PieceArrays(merged, result, maps[r], carrier);
     CHECK(!carrier->GetFieldData()->GetAbstractArray("PValue"),
       "passed-through arrays are not sent");
     vtkNew<vtkPolyData> out;
-    vtkMeshSegInternal::AddPieceArrays(carrier, piece, out);
+    vtkMeshSegDistributedMesh::AddPieceArrays(carrier, piece, out);
     CHECK(out->GetNumberOfPoints() == piece->GetNumberOfPoints() &&
         out->GetNumberOfCells() == piece->GetNumberOfCells(),
       "the output is the piece");
@@ -277,12 +278,12 @@ void TestWithIds(vtkPolyData* mesh)
   count->SetName("NumberOfSegments");
   count->InsertNextValue(5);
   labelled->GetFieldData()->AddArray(count);
-  vtkMeshSegInternal::PieceMap map = maps[1];
+  vtkMeshSegDistributedMesh::PieceMap map = maps[1];
   map.Cells[0] = -1;
   vtkNew<vtkPolyData> carrier;
-  vtkMeshSegInternal::PieceArrays(merged, labelled, map, carrier);
+  vtkMeshSegDistributedMesh::PieceArrays(merged, labelled, map, carrier);
   vtkNew<vtkPolyData> out;
-  vtkMeshSegInternal::AddPieceArrays(carrier, pieces[1], out);
+  vtkMeshSegDistributedMesh::AddPieceArrays(carrier, pieces[1], out);
   auto* gotLabel = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("Label"));
   auto* gotReal = vtkDoubleArray::SafeDownCast(out->GetCellData()->GetArray("Real"));
   CHECK(gotLabel && gotReal && out->GetCellData()->GetScalars() == gotLabel, "cell arrays added");
@@ -302,9 +303,9 @@ void TestWithIds(vtkPolyData* mesh)
 void TestWithoutIds(vtkPolyData* mesh)
 {
   const auto pieces = Split(mesh, false);
-  std::vector<vtkMeshSegInternal::PieceMap> maps;
+  std::vector<vtkMeshSegDistributedMesh::PieceMap> maps;
   vtkSmartPointer<vtkPolyData> merged =
-    vtkMeshSegInternal::MergePieces({ pieces[0], pieces[1] }, maps);
+    vtkMeshSegDistributedMesh::MergePieces({ pieces[0], pieces[1] }, maps);
   CHECK(merged->GetNumberOfPoints() == mesh->GetNumberOfPoints(), "points merged by position");
   CHECK(merged->GetNumberOfCells() == mesh->GetNumberOfCells(), "ghost cells left out");
   int wrong = 0;
@@ -334,7 +335,7 @@ void TestWithoutIds(vtkPolyData* mesh)
 }
 }
 
-int TestDistributedMerge(int, char*[])
+int TestDistributedMesh(int, char*[])
 {
   vtkSmartPointer<vtkPolyData> mesh = Sphere();
   TestWithIds(mesh);

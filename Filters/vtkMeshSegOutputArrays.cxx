@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMeshSegOutputArrays.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+void AddScalar(vtkPolyData* output, const char* name, const std::vector<double>& values)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  output->GetPointData()->AddArray(a);
+}
+
+void AddVector(vtkPolyData* output, const char* name, const meshseg::Points& values)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->SetNumberOfTuples(values.rows());
+  std::copy(values.data(), values.data() + values.size(), a->GetPointer(0));
+  output->GetPointData()->AddArray(a);
+}
+
+const char* RoleName(meshseg::SeedRole role)
+{
+  switch (role)
+  {
+    case meshseg::SeedRole::Centre:
+      return "centre";
+    case meshseg::SeedRole::Basic:
+      return "basic";
+    case meshseg::SeedRole::Lucky:
+      return "lucky";
+    case meshseg::SeedRole::User:
+      break;
+  }
+  return "user";
+}
+}
+
+namespace vtkMeshSegInternal
+{
+void AddCurvatureArrays(vtkPolyData* output, const meshseg::CurvatureResult& result, bool directions)
+{
+  AddScalar(output, "MinimumCurvature", result.MinCurvature);
+  AddScalar(output, "MaximumCurvature", result.MaxCurvature);
+  AddScalar(output, "MeanCurvature", result.Mean);
+  AddScalar(output, "GaussCurvature", result.Gauss);
+  AddScalar(output, "AbsoluteCurvature", result.Absolute);
+  AddScalar(output, "ShapeIndex", result.ShapeIndex);
+  if (directions)
+  {
+    AddVector(output, "MinimumCurvatureDirection", result.MinDirection);
+    AddVector(output, "MaximumCurvatureDirection", result.MaxDirection);
+  }
+  output->GetPointData()->SetActiveScalars("MeanCurvature");
+}
+
+void AddFeaturePointArrays(vtkPolyData* output, const meshseg::FeaturePointResult& result)
+{
+  AddScalar(output, "AverageGeodesicDistance", result.AverageGeodesicDistance);
+  AddScalar(output, "NormalizedAverageGeodesicDistance", result.NormalizedAverageGeodesicDistance);
+  vtkNew<vtkUnsignedCharArray> feature;
+  feature->SetName("FeaturePoint");
+  feature->SetNumberOfTuples(static_cast<vtkIdType>(result.FeaturePoint.size()));
+  std::copy(result.FeaturePoint.begin(), result.FeaturePoint.end(), feature->GetPointer(0));
+  output->GetPointData()->AddArray(feature);
+  output->GetPointData()->SetActiveScalars("NormalizedAverageGeodesicDistance");
+}
+
+void AddSeedArrays(vtkPolyData* output, vtkPolyData* seedsOutput, const meshseg::SeedResult& seeds)
+{
+  vtkNew<vtkIntArray> seedId;
+  seedId->SetName("SeedId");
+  seedId->SetNumberOfTuples(output->GetNumberOfPoints());
+  seedId->FillValue(-1);
+  vtkNew<vtkIdTypeArray> seedPointIds;
+  seedPointIds->SetName("SeedPointIds");
+  vtkNew<vtkStringArray> seedRoles;
+  seedRoles->SetName("SeedRoles");
+
+  vtkNew<vtkPoints> seedPoints;
+  seedPoints->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkIntArray> seedIdOut;
+  seedIdOut->SetName("SeedId");
+  vtkNew<vtkIntArray> roleOut;
+  roleOut->SetName("SeedRole");
+  vtkNew<vtkIdTypeArray> original;
+  original->SetName("vtkOriginalPointIds");
+  for (std::size_t k = 0; k < seeds.Seeds.size(); ++k)
+  {
+    const vtkIdType id = seeds.Seeds[k];
+    seedId->SetValue(id, static_cast<int>(k));
+    seedPointIds->InsertNextValue(id);
+    seedRoles->InsertNextValue(RoleName(seeds.Roles[k]));
+    double p[3];
+    output->GetPoint(id, p);
+    verts->InsertNextCell(1);
+    verts->InsertCellPoint(seedPoints->InsertNextPoint(p));
+    seedIdOut->InsertNextValue(static_cast<int>(k));
+    roleOut->InsertNextValue(static_cast<int>(seeds.Roles[k]));
+    original->InsertNextValue(id);
+  }
+  output->GetPointData()->AddArray(seedId);
+  output->GetFieldData()->AddArray(seedPointIds);
+  output->GetFieldData()->AddArray(seedRoles);
+
+  seedsOutput->SetPoints(seedPoints);
+  seedsOutput->SetVerts(verts);
+  seedsOutput->GetPointData()->AddArray(seedIdOut);
+  seedsOutput->GetPointData()->AddArray(roleOut);
+  seedsOutput->GetPointData()->AddArray(original);
+  seedsOutput->GetPointData()->SetActiveScalars("SeedRole");
+}
+
+void AddSegmentArrays(vtkPolyData* output, const meshseg::SegmentationResult& result)
+{
+  vtkNew<vtkIntArray> pointLabels;
+  pointLabels->SetName("SegmentId");
+  pointLabels->SetNumberOfTuples(static_cast<vtkIdType>(result.VertexLabels.size()));
+  std::copy(result.VertexLabels.begin(), result.VertexLabels.end(), pointLabels->GetPointer(0));
+  output->GetPointData()->AddArray(pointLabels);
+  vtkNew<vtkDoubleArray> cost;
+  cost->SetName("SegmentCost");
+  cost->SetNumberOfTuples(static_cast<vtkIdType>(result.Cost.size()));
+  for (std::size_t i = 0; i < result.Cost.size(); ++i)
+  {
+    const double v = result.Cost[i];
+    cost->SetValue(static_cast<vtkIdType>(i), std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN());
+  }
+  output->GetPointData()->AddArray(cost);
+  vtkNew<vtkIntArray> cellLabels;
+  cellLabels->SetName("SegmentId");
+  cellLabels->SetNumberOfTuples(static_cast<vtkIdType>(result.FaceLabels.size()));
+  std::copy(result.FaceLabels.begin(), result.FaceLabels.end(), cellLabels->GetPointer(0));
+  output->GetCellData()->AddArray(cellLabels);
+  output->GetCellData()->SetActiveScalars("SegmentId");
+  output->GetPointData()->SetActiveScalars(nullptr); // colour by the cell labels
+  vtkNew<vtkIntArray> count;
+  count->SetName("NumberOfSegments");
+  count->InsertNextValue(static_cast<int>(result.NumberOfSegments));
+  output->GetFieldData()->AddArray(count);
+}
+
+void AddStageSeconds(vtkPolyData* output, const std::vector<std::pair<std::string, double>>& stages)
+{
+  vtkNew<vtkDoubleArray> seconds;
+  seconds->SetName("StageSeconds");
+  vtkNew<vtkStringArray> names;
+  names->SetName("StageNames");
+  for (const auto& stage : stages)
+  {
+    names->InsertNextValue(stage.first);
+    seconds->InsertNextValue(stage.second);
+  }
+  output->GetFieldData()->AddArray(seconds);
+  output->GetFieldData()->AddArray(names);
+}
+}
