@@ -257,6 +257,9 @@ if (MESHSEG_HAVE_PARAVIEW AND NOT MESHSEG_ENABLE_FUZZING)
 endif ()
 
 if (NOT MESHSEG_ENABLE_FUZZING)
+  # The benchmark library (manifest, .seg files, scoring) serves the tool,
+  # the measurement programs and the tests.
+  add_subdirectory(Benchmarks/Library)
   add_subdirectory(Apps)
 endif ()
 if (MESHSEG_ENABLE_FUZZING OR BUILD_TESTING)

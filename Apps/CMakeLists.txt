@@ -3,6 +3,7 @@
 add_executable(meshseg
   meshseg.cxx
   Benchmark.cxx
+  BenchmarkReport.cxx
   Evaluate.cxx
   MeshIO.cxx
   Render.cxx
@@ -10,6 +11,7 @@ add_executable(meshseg
 target_link_libraries(meshseg PRIVATE
   MeshSeg::Filters
   MeshSegCore
+  MeshSegBenchmarkLibrary
   VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML
   VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::RenderingFreeType VTK::ChartsCore VTK::CommonColor VTK::ViewsContext2D VTK::RenderingContext2D

@@ -5,6 +5,8 @@
 
 #include "CommandLine.h"
 
+#include "meshsegbench/Scores.h"
+
 #include "vtkType.h"
 
 #include <functional>
@@ -12,8 +14,6 @@
 #include <utility>
 #include <vector>
 
-class vtkDataArray;
-class vtkIntArray;
 class vtkMeshSegPointGuidedSegmentation;
 class vtkMeshSegSegmentationMetrics;
 class vtkObject;
@@ -55,28 +55,14 @@ std::vector<std::pair<std::string, double>> StageSeconds(vtkPolyData* result);
 
 /// The cell `SegmentId` of `result`, one label per face of `input` in its
 /// order (polygon and strip cells; vertex and line cells are not faces).
-bool FaceLabels(vtkPolyData* input, vtkPolyData* result, vtkIntArray* labels);
+bool FaceLabels(vtkPolyData* input, vtkPolyData* result, std::vector<int>& labels);
 
-/// Reads a `.seg` file (one integer per line) that must hold `faces` labels.
-bool ReadSegFile(const std::string& path, vtkIdType faces, vtkIntArray* labels, std::string& error);
-
-/// Writes `labels` as a `.seg` file (one integer per line).
-bool WriteSegFile(const std::string& path, vtkIntArray* labels, std::string& error);
-
-/// The benchmark metrics of one comparison, as meshseg evaluate reports them.
-struct MetricValues
-{
-  double CD = 0; ///< cut discrepancy, when CDDefined
-  bool CDDefined = false;
-  double HD = 0, Rm = 0, Rf = 0, RI = 0, GCE = 0, LCE = 0;
-};
-
-/// Compares `predicted` with `truth` on the mesh set in `metrics`.
-bool CompareLabels(vtkMeshSegSegmentationMetrics* metrics, vtkDataArray* predicted, vtkDataArray* truth,
-  MetricValues& values, std::string& error);
-
-/// The mean of `rows` (CD over those where it is defined; undefined if none).
-MetricValues MeanMetrics(const std::vector<MetricValues>& rows);
+/**
+ * Compares labellings on the mesh set in `metrics` (SetMesh), for the
+ * benchmark library's scoring; throws meshseg::Error with VTK's message when
+ * a comparison fails.
+ */
+meshseg::benchmark::CompareFunction CompareWith(vtkMeshSegSegmentationMetrics* metrics);
 
 /// Runs `call` with `object`'s error events captured: on failure, returns
 /// false with `error` set to the first message.

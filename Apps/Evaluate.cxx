@@ -12,119 +12,44 @@
 
 #include "vtkMeshSegSegmentationMetrics.h"
 
+#include "meshsegbench/Data.h"
+#include "meshsegbench/Scores.h"
+
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
 namespace meshsegapp
 {
-bool ReadSegFile(const std::string& path, vtkIdType faces, vtkIntArray* labels, std::string& error)
+meshseg::benchmark::CompareFunction CompareWith(vtkMeshSegSegmentationMetrics* metrics)
 {
-  std::ifstream in(path);
-  if (!in)
-  {
-    error = "cannot open '" + path + "'";
-    return false;
-  }
-  labels->Initialize();
-  std::string line;
-  long long lineNumber = 0;
-  while (std::getline(in, line))
-  {
-    ++lineNumber;
-    std::istringstream ss(line);
-    std::string token, extra;
-    if (!(ss >> token))
+  return [metrics](const std::vector<int>& computed, const std::vector<int>& reference) {
+    vtkNew<vtkIntArray> a, b;
+    a->SetNumberOfValues(static_cast<vtkIdType>(computed.size()));
+    b->SetNumberOfValues(static_cast<vtkIdType>(reference.size()));
+    std::copy(computed.begin(), computed.end(), a->GetPointer(0));
+    std::copy(reference.begin(), reference.end(), b->GetPointer(0));
+    std::string error;
+    if (!RunQuietly([&]() { return metrics->Compare(a, b); }, metrics, error))
     {
-      continue; // blank line
+      throw meshseg::Error(error);
     }
-    char* end = nullptr;
-    const long long v = std::strtoll(token.c_str(), &end, 10);
-    if (*end != '\0' || (ss >> extra) || v < -2147483647LL || v > 2147483647LL)
-    {
-      error = "'" + path + "' line " + std::to_string(lineNumber) + ": expected one integer label";
-      return false;
-    }
-    labels->InsertNextValue(static_cast<int>(v));
-  }
-  if (labels->GetNumberOfTuples() != faces)
-  {
-    error = "'" + path + "' has " + std::to_string(labels->GetNumberOfTuples()) +
-      " labels but the mesh has " + std::to_string(faces) + " faces";
-    return false;
-  }
-  return true;
-}
-
-bool WriteSegFile(const std::string& path, vtkIntArray* labels, std::string& error)
-{
-  // Written under another name and renamed when complete, so that a failed
-  // write leaves no partial file behind.
-  const std::string partial = path + ".partial";
-  bool ok = false;
-  {
-    std::ofstream out(partial);
-    for (vtkIdType i = 0; out && i < labels->GetNumberOfValues(); ++i)
-    {
-      out << labels->GetValue(i) << "\n";
-    }
-    out.close();
-    ok = static_cast<bool>(out);
-  }
-  if (!ok || std::rename(partial.c_str(), path.c_str()) != 0)
-  {
-    std::remove(partial.c_str());
-    error = "cannot write '" + path + "'";
-    return false;
-  }
-  return true;
-}
-
-bool CompareLabels(vtkMeshSegSegmentationMetrics* metrics, vtkDataArray* predicted, vtkDataArray* truth,
-  MetricValues& values, std::string& error)
-{
-  if (!RunQuietly([&]() { return metrics->Compare(predicted, truth); }, metrics, error))
-  {
-    return false;
-  }
-  values.CDDefined = metrics->GetCutDiscrepancyDefined();
-  values.CD = metrics->GetCutDiscrepancy();
-  values.HD = metrics->GetHammingDistance();
-  values.Rm = metrics->GetHammingMissingRate();
-  values.Rf = metrics->GetHammingFalseAlarmRate();
-  values.RI = metrics->GetRandIndexComplement();
-  values.GCE = metrics->GetGlobalConsistencyError();
-  values.LCE = metrics->GetLocalConsistencyError();
-  return true;
-}
-
-MetricValues MeanMetrics(const std::vector<MetricValues>& rows)
-{
-  MetricValues mean;
-  int cdCount = 0;
-  const double n = static_cast<double>(rows.size());
-  for (const MetricValues& r : rows)
-  {
-    if (r.CDDefined)
-    {
-      mean.CD += r.CD;
-      ++cdCount;
-    }
-    mean.HD += r.HD / n;
-    mean.Rm += r.Rm / n;
-    mean.Rf += r.Rf / n;
-    mean.RI += r.RI / n;
-    mean.GCE += r.GCE / n;
-    mean.LCE += r.LCE / n;
-  }
-  mean.CDDefined = cdCount > 0;
-  mean.CD = cdCount > 0 ? mean.CD / cdCount : 0.0;
-  return mean;
+    meshseg::SegmentationMetrics m;
+    m.CDDefined = metrics->GetCutDiscrepancyDefined();
+    m.CD = metrics->GetCutDiscrepancy();
+    m.HD = metrics->GetHammingDistance();
+    m.Rm = metrics->GetHammingMissingRate();
+    m.Rf = metrics->GetHammingFalseAlarmRate();
+    m.RandIndexComplement = metrics->GetRandIndexComplement();
+    m.GCE = metrics->GetGlobalConsistencyError();
+    m.LCE = metrics->GetLocalConsistencyError();
+    return m;
+  };
 }
 
 namespace
@@ -136,7 +61,7 @@ std::string Number(double v)
   return buf;
 }
 
-std::string Json(const std::string& name, const MetricValues& r)
+std::string Json(const std::string& name, const meshseg::SegmentationMetrics& r)
 {
   std::ostringstream os;
   os << "{";
@@ -145,7 +70,7 @@ std::string Json(const std::string& name, const MetricValues& r)
     os << "\"truth\": \"" << JsonEscape(name) << "\", ";
   }
   os << "\"CD\": " << (r.CDDefined ? Number(r.CD) : std::string("null")) << ", \"HD\": " << Number(r.HD)
-     << ", \"Rm\": " << Number(r.Rm) << ", \"Rf\": " << Number(r.Rf) << ", \"RI\": " << Number(r.RI)
+     << ", \"Rm\": " << Number(r.Rm) << ", \"Rf\": " << Number(r.Rf) << ", \"RI\": " << Number(r.RandIndexComplement)
      << ", \"GCE\": " << Number(r.GCE) << ", \"LCE\": " << Number(r.LCE);
   return os.str();
 }
@@ -176,23 +101,21 @@ int CmdEvaluate(const Args& args)
     return Fail("cannot evaluate on '" + opt.Positional[0] + "': " + setupError);
   }
   const vtkIdType faces = mesh->GetNumberOfCells();
-  vtkNew<vtkIntArray> predicted;
-  if (!ReadSegFile(opt.Positional[1], faces, predicted, error))
+  const meshseg::benchmark::CompareFunction compare = CompareWith(metrics);
+  std::vector<meshseg::SegmentationMetrics> rows;
+  try
   {
-    return Fail(error);
-  }
-  std::vector<MetricValues> rows;
-  for (std::size_t t = 2; t < opt.Positional.size(); ++t)
-  {
-    vtkNew<vtkIntArray> truth;
-    MetricValues r;
-    if (!ReadSegFile(opt.Positional[t], faces, truth, error) || !CompareLabels(metrics, predicted, truth, r, error))
+    const std::vector<int> predicted = meshseg::benchmark::ReadSegFile(opt.Positional[1], faces);
+    for (std::size_t t = 2; t < opt.Positional.size(); ++t)
     {
-      return Fail(error);
+      rows.push_back(compare(predicted, meshseg::benchmark::ReadSegFile(opt.Positional[t], faces)));
     }
-    rows.push_back(r);
   }
-  const MetricValues mean = MeanMetrics(rows);
+  catch (const meshseg::Error& e)
+  {
+    return Fail(e.what());
+  }
+  const meshseg::SegmentationMetrics mean = meshseg::benchmark::MeanMetrics(rows);
 
   if (opt.Has("--json"))
   {
@@ -206,9 +129,10 @@ int CmdEvaluate(const Args& args)
     return 0;
   }
   std::printf("%-40s %9s %9s %9s %9s %9s %9s %9s\n", "truth", "CD", "HD", "Rm", "Rf", "RI", "GCE", "LCE");
-  auto print = [](const std::string& name, const MetricValues& r) {
+  auto print = [](const std::string& name, const meshseg::SegmentationMetrics& r) {
     std::printf("%-40s %9s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f\n", name.c_str(),
-      r.CDDefined ? Number(r.CD).c_str() : "-", r.HD, r.Rm, r.Rf, r.RI, r.GCE, r.LCE);
+      r.CDDefined ? Number(r.CD).c_str() : "-", r.HD, r.Rm, r.Rf, r.RandIndexComplement, r.GCE,
+      r.LCE);
   };
   for (std::size_t i = 0; i < rows.size(); ++i)
   {

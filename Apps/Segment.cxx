@@ -10,11 +10,12 @@
 
 #include "vtkMeshSegPointGuidedSegmentation.h"
 
+#include "meshsegbench/Data.h"
+
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -198,7 +199,7 @@ std::vector<std::pair<std::string, double>> StageSeconds(vtkPolyData* result)
   return stages;
 }
 
-bool FaceLabels(vtkPolyData* input, vtkPolyData* result, vtkIntArray* labels)
+bool FaceLabels(vtkPolyData* input, vtkPolyData* result, std::vector<int>& labels)
 {
   vtkDataArray* cellLabels = result->GetCellData()->GetArray("SegmentId");
   const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
@@ -206,10 +207,10 @@ bool FaceLabels(vtkPolyData* input, vtkPolyData* result, vtkIntArray* labels)
   {
     return false;
   }
-  labels->SetNumberOfValues(input->GetNumberOfCells() - first);
+  labels.resize(static_cast<std::size_t>(input->GetNumberOfCells() - first));
   for (vtkIdType c = first; c < input->GetNumberOfCells(); ++c)
   {
-    labels->SetValue(c - first, static_cast<int>(cellLabels->GetTuple1(c)));
+    labels[static_cast<std::size_t>(c - first)] = static_cast<int>(cellLabels->GetTuple1(c));
   }
   return true;
 }
@@ -300,14 +301,30 @@ int Run(const Args& args, bool segment)
   }
   if (segment && !labels.empty())
   {
-    vtkNew<vtkIntArray> faceLabels;
-    if (!FaceLabels(mesh, result, faceLabels) || !WriteSegFile(labels, faceLabels, error))
+    std::vector<int> faceLabels;
+    error.clear();
+    try
+    {
+      if (FaceLabels(mesh, result, faceLabels))
+      {
+        meshseg::benchmark::WriteSegFile(labels, faceLabels);
+      }
+      else
+      {
+        error = "cannot write '" + labels + "': the segmentation gave no label per face";
+      }
+    }
+    catch (const meshseg::Error& e)
+    {
+      error = e.what();
+    }
+    if (!error.empty())
     {
       if (!out.empty())
       {
         std::remove(out.c_str()); // all outputs or none
       }
-      return Fail(error.empty() ? "cannot write '" + labels + "'" : error);
+      return Fail(error);
     }
   }
   const double writeSeconds = Since(writeStart);

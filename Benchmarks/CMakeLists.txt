@@ -22,7 +22,7 @@ target_compile_definitions(MeshSegBenchGeometry PRIVATE "MESHSEG_SOURCE_DIR=\"${
 # MeasureHeatAccuracy (heat against exact geodesics on every model).
 foreach (_m IN ITEMS MeasureSeeds EvaluatePSB MeasureHeatAccuracy)
   add_executable(MeshSeg${_m} ${_m}.cxx)
-  target_link_libraries(MeshSeg${_m} PRIVATE MeshSegCore)
+  target_link_libraries(MeshSeg${_m} PRIVATE MeshSegCore MeshSegBenchmarkLibrary)
   target_include_directories(MeshSeg${_m} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Testing/Core")
   target_compile_definitions(MeshSeg${_m} PRIVATE "MESHSEG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 endforeach ()

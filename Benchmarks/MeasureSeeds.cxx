@@ -15,12 +15,11 @@
 // ../shared). Without ids: all meshes of the manifest. All-mode results are
 // cached in $MESHSEG_MEASURE_CACHE (default /tmp) as <id>_<method>_all.bin.
 //
-// Build (from the repository root):
-//   g++ -std=c++17 -O2 -DNDEBUG -I Filters/Core -I Testing/Core
-//     -I/usr/include/eigen3 Benchmarks/MeasureSeeds.cxx Filters/Core/*.cxx
-//     -o MeasureSeeds
+// Built as MeshSegMeasureSeeds with the benchmark programs.
 #include "meshseg/FeaturePoints.h"
 #include "meshseg/Seeds.h"
+
+#include "meshsegbench/Data.h"
 
 #include "TestMeshes.h"
 
@@ -41,51 +40,7 @@ using namespace meshseg::testing;
 namespace
 {
 
-struct Model
-{
-  std::string Id, Category;
-  long Faces = 0;
-  int NSegByModel = 0;
-  double MedianHumanK = 0.0;
-};
-
-std::vector<Model> ReadManifest(const std::string& path)
-{
-  std::vector<Model> out;
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line); // header
-  while (std::getline(in, line))
-  {
-    std::istringstream s(line);
-    std::vector<std::string> col;
-    std::string c;
-    while (std::getline(s, c, '\t'))
-    {
-      col.push_back(c);
-    }
-    if (col.size() < 7)
-    {
-      continue;
-    }
-    Model m;
-    m.Id = col[0];
-    m.Category = col[1];
-    m.Faces = std::atol(col[3].c_str());
-    std::vector<int> ks;
-    std::istringstream kk(col[5]);
-    while (std::getline(kk, c, ','))
-    {
-      ks.push_back(std::atoi(c.c_str()));
-    }
-    std::sort(ks.begin(), ks.end());
-    const size_t n = ks.size();
-    m.MedianHumanK = n == 0 ? 0.0 : (n % 2 ? ks[n / 2] : 0.5 * (ks[n / 2 - 1] + ks[n / 2]));
-    m.NSegByModel = std::atoi(col[6].c_str());
-    out.push_back(m);
-  }
-  return out;
-}
+using Model = meshseg::benchmark::Model;
 
 double Seconds(std::chrono::steady_clock::time_point a)
 {
@@ -289,19 +244,19 @@ void RunSeeds(const std::string& dir, const std::vector<Model>& models)
     const SeedResult sr = SelectSeeds(solver.Topology(), m.V, fp.AverageGeodesicDistance, fp.FeaturePoint);
     const double ts = Seconds(t1);
     const int centre = static_cast<int>(sr.Seeds.size()) - CountLuckyBasic(sr);
-    std::printf("%s\t%s\t%ld\t%d\t%zu\t%d\t%d\t%g\t%.3f\t%.3f\t%.3f\n", md.Id.c_str(), md.Category.c_str(),
-      md.Faces, sr.NumberOfCandidates, sr.Seeds.size(), centre, md.NSegByModel, md.MedianHumanK, tf, ts,
+    std::printf("%s\t%s\t%lld\t%d\t%zu\t%d\t%d\t%g\t%.3f\t%.3f\t%.3f\n", md.Id.c_str(), md.Category.c_str(),
+      md.Faces, sr.NumberOfCandidates, sr.Seeds.size(), centre, md.ByModel, md.MedianHumanSegmentCount(), tf, ts,
       tf + ts);
     std::fflush(stdout);
-    madDef += std::abs(static_cast<double>(sr.Seeds.size()) - md.MedianHumanK);
-    madDefBy += std::abs(static_cast<double>(sr.Seeds.size()) - md.NSegByModel);
+    madDef += std::abs(static_cast<double>(sr.Seeds.size()) - md.MedianHumanSegmentCount());
+    madDefBy += std::abs(static_cast<double>(sr.Seeds.size()) - md.ByModel);
     ++n;
     auto acc = [&](const std::string& key, const SeedOptions& o) {
       const SeedResult r = SelectSeeds(solver.Topology(), m.V, fp.AverageGeodesicDistance, fp.FeaturePoint, o);
       const double k = static_cast<double>(r.Seeds.size());
-      err[key].first += std::abs(k - md.MedianHumanK);
-      err[key].second += std::abs(k - md.NSegByModel);
-      signedErr[key] += k - md.MedianHumanK;
+      err[key].first += std::abs(k - md.MedianHumanSegmentCount());
+      err[key].second += std::abs(k - md.ByModel);
+      signedErr[key] += k - md.MedianHumanSegmentCount();
     };
     for (double f : factors)
     {
@@ -394,7 +349,7 @@ void RunSamples(const std::string& dir, const std::vector<Model>& models)
       const double re = cAll.empty() ? 1.0 : static_cast<double>(common) / cAll.size();
       const double p2 = Matched(m.V, cS, cAll, tol), r2 = Matched(m.V, cAll, cS, tol);
       const bool same = a == b, same2 = SameSeeds(m.V, a, b, tol);
-      std::printf("%s\t%ld\t%d\t%.5f\t%.4f\t%zu\t%zu\t%.3f\t%.3f\t%.3f\t%.3f\t%zu\t%zu\t%d\t%d\t%.3f\n",
+      std::printf("%s\t%lld\t%d\t%.5f\t%.4f\t%zu\t%zu\t%.3f\t%.3f\t%.3f\t%.3f\t%zu\t%zu\t%d\t%d\t%.3f\n",
         md.Id.c_str(), md.Faces, k, r, maxRel, cAll.size(), cS.size(), pe, re, p2, r2, sAll.Seeds.size(),
         sS.Seeds.size(), same ? 1 : 0, same2 ? 1 : 0, t);
       std::fflush(stdout);
@@ -466,7 +421,7 @@ void RunExact(const std::string& dir, const std::vector<Model>& models)
       const auto f0 = Candidates(topo, A[0]), f1 = Candidates(topo, A[1]);
       const auto c0 = Flagged(f0), c1 = Flagged(f1);
       const SeedResult s0 = SelectSeeds(topo, m.V, A[0], f0), s1 = SelectSeeds(topo, m.V, A[1], f1);
-      std::printf("%s\t%ld\t%s\t%.5f\t%.4f\t%zu\t%zu\t%.3f\t%.3f\t%zu\t%zu\t%d\t%.2f\t%.2f\n", md.Id.c_str(),
+      std::printf("%s\t%lld\t%s\t%.5f\t%.4f\t%zu\t%zu\t%.3f\t%.3f\t%zu\t%zu\t%d\t%.2f\t%.2f\n", md.Id.c_str(),
         md.Faces, all ? "All" : "Sampled64", Pearson(A[0], A[1]), rel, c0.size(), c1.size(),
         Matched(m.V, c0, c1, tol), Matched(m.V, c1, c0, tol), s0.Seeds.size(), s1.Seeds.size(),
         SameSeeds(m.V, s0.Seeds, s1.Seeds, tol) ? 1 : 0, sec[0], sec[1]);
@@ -485,7 +440,7 @@ int main(int argc, char** argv)
     return 2;
   }
   const std::string dir = SharedDataDir() + "/data/psb";
-  const std::vector<Model> models = Select(ReadManifest(dir + "/manifest.tsv"), argc, argv);
+  const std::vector<Model> models = Select(meshseg::benchmark::ReadManifest(dir + "/manifest.tsv"), argc, argv);
   if (models.empty())
   {
     std::fprintf(stderr, "no models (manifest %s/manifest.tsv)\n", dir.c_str());

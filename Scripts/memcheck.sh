@@ -28,13 +28,13 @@ logs="$build/Testing/Memcheck"
 mkdir -p "$logs"
 # Tests that need the benchmark data skip themselves when it is absent.
 export MESHSEG_SHARED_DIR="${MESHSEG_SHARED_DIR:-$root/../shared}"
-# Left out: the four cases that loop over benchmark meshes of up to 50k faces
+# Left out: the five cases that loop over benchmark meshes of up to 50k faces
 # (exact geodesics, heat against exact, curvature on every mesh, the metrics
-# against SegEval's values). They take seconds to minutes each natively, 10
+# and the benchmark library's means against SegEval's values). They take seconds to minutes each natively, 10
 # to 20 times that under Valgrind, and run code the other cases run on
 # smaller meshes.
 # MESHSEG_MEMCHECK_FILTER='*' runs every case.
-filter="${MESHSEG_MEMCHECK_FILTER:--ExactGeodesic.BenchmarkMeshes:HeatGeodesic.BenchmarkMeshesAgainstExactGeodesics:Curvature.PSBMeshNoNaNAndTiming:SegmentationMetrics.MatchesSegEvalOnPSB}"
+filter="${MESHSEG_MEMCHECK_FILTER:--ExactGeodesic.BenchmarkMeshes:HeatGeodesic.BenchmarkMeshesAgainstExactGeodesics:Curvature.PSBMeshNoNaNAndTiming:SegmentationMetrics.MatchesSegEvalOnPSB:BenchmarkLibrary.MatchesTheBenchmarksPerModelMeans}"
 
 run_one() {
   local program="$1" name start status

@@ -3,6 +3,8 @@
 // Princeton Segmentation Benchmark's own segEval values (if the data exists).
 #include "meshseg/SegmentationMetrics.h"
 
+#include "meshsegbench/Data.h"
+
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
@@ -411,18 +413,6 @@ TEST(SegmentationMetrics, InvalidInputThrows)
 namespace
 {
 
-std::vector<int> ReadSeg(const std::string& path)
-{
-  std::vector<int> l;
-  std::ifstream in(path);
-  int x = 0;
-  while (in >> x)
-  {
-    l.push_back(x);
-  }
-  return l;
-}
-
 std::vector<int> PsbLabels(const std::string& dir, const std::string& model, const std::string& name,
   Eigen::Index nf)
 {
@@ -438,7 +428,7 @@ std::vector<int> PsbLabels(const std::string& dir, const std::string& model, con
   }
   else
   {
-    l = ReadSeg(dir + "/seg/Benchmark/" + model + "/" + name + ".seg");
+    l = meshseg::benchmark::ReadSegFile(dir + "/seg/Benchmark/" + model + "/" + name + ".seg");
   }
   return l;
 }
