@@ -25,8 +25,47 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="meshseg_base">
+    <!-- What every MeshSeg filter has (vtkMeshSegMeshAlgorithm): the Input
+         Cleaning group, stated once; each filter proxy inherits it through
+         base_proxygroup / base_proxyname (inherited properties come first in
+         the panel; they are advanced ones, shown with the gear button). -->
+    <Proxy name="MeshSegMeshAlgorithm">
+    <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
+                       command="SetMergeDuplicatePoints" number_of_elements="1"
+                       default_values="1" panel_visibility="advanced">
+      <BooleanDomain name="bool" />
+      <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
+    </IntVectorProperty>
+    <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
+                       command="SetRemoveDegenerateFaces" number_of_elements="1"
+                       default_values="1" panel_visibility="advanced">
+      <BooleanDomain name="bool" />
+      <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
+    </IntVectorProperty>
+    <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
+                       command="SetTriangulatePolygons" number_of_elements="1"
+                       default_values="1" panel_visibility="advanced">
+      <BooleanDomain name="bool" />
+      <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
+    </IntVectorProperty>
+    <IntVectorProperty name="OrientFaces" label="Orient Faces"
+                       command="SetOrientFaces" number_of_elements="1"
+                       default_values="0" panel_visibility="advanced">
+      <BooleanDomain name="bool" />
+      <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
+    </IntVectorProperty>
+    <PropertyGroup label="Input Cleaning">
+      <Property name="MergeDuplicatePoints" />
+      <Property name="RemoveDegenerateFaces" />
+      <Property name="TriangulatePolygons" />
+      <Property name="OrientFaces" />
+    </PropertyGroup>
+    </Proxy>
+  </ProxyGroup>
   <ProxyGroup name="filters">
     <SourceProxy name="MeshSegGeodesicDistance"
+                 base_proxygroup="meshseg_base" base_proxyname="MeshSegMeshAlgorithm"
                  class="vtkMeshSegGeodesicDistance"
                  label="Geodesic Distance">
       <Documentation short_help="Geodesic distance on a triangle mesh from source vertices."
@@ -106,42 +145,13 @@
         <Property name="ComputeNearestSource" />
         <Property name="DistanceArrayName" />
       </PropertyGroup>
-      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
-                         command="SetMergeDuplicatePoints" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
-                         command="SetRemoveDegenerateFaces" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
-                         command="SetTriangulatePolygons" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="OrientFaces" label="Orient Faces"
-                         command="SetOrientFaces" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
-      </IntVectorProperty>
-      <PropertyGroup label="Input Cleaning">
-        <Property name="MergeDuplicatePoints" />
-        <Property name="RemoveDegenerateFaces" />
-        <Property name="TriangulatePolygons" />
-        <Property name="OrientFaces" />
-      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
       </Hints>
     </SourceProxy>
 
     <SourceProxy name="MeshSegCurvatures"
+                 base_proxygroup="meshseg_base" base_proxyname="MeshSegMeshAlgorithm"
                  class="vtkMeshSegCurvatures"
                  label="Curvatures (Two-Ring)">
       <Documentation short_help="Principal curvatures from a two-ring quadric fit."
@@ -189,42 +199,13 @@
       <PropertyGroup label="Output">
         <Property name="ComputePrincipalDirections" />
       </PropertyGroup>
-      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
-                         command="SetMergeDuplicatePoints" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
-                         command="SetRemoveDegenerateFaces" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
-                         command="SetTriangulatePolygons" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="OrientFaces" label="Orient Faces"
-                         command="SetOrientFaces" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
-      </IntVectorProperty>
-      <PropertyGroup label="Input Cleaning">
-        <Property name="MergeDuplicatePoints" />
-        <Property name="RemoveDegenerateFaces" />
-        <Property name="TriangulatePolygons" />
-        <Property name="OrientFaces" />
-      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
       </Hints>
     </SourceProxy>
 
     <SourceProxy name="MeshSegFeaturePoints"
+                 base_proxygroup="meshseg_base" base_proxyname="MeshSegMeshAlgorithm"
                  class="vtkMeshSegFeaturePoints"
                  label="Feature Points">
       <Documentation short_help="Average geodesic distance and feature-point candidates."
@@ -285,42 +266,13 @@
         <Property name="GeodesicMethod" />
         <Property name="NumberOfThreads" />
       </PropertyGroup>
-      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
-                         command="SetMergeDuplicatePoints" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
-                         command="SetRemoveDegenerateFaces" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
-                         command="SetTriangulatePolygons" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="OrientFaces" label="Orient Faces"
-                         command="SetOrientFaces" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
-      </IntVectorProperty>
-      <PropertyGroup label="Input Cleaning">
-        <Property name="MergeDuplicatePoints" />
-        <Property name="RemoveDegenerateFaces" />
-        <Property name="TriangulatePolygons" />
-        <Property name="OrientFaces" />
-      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
       </Hints>
     </SourceProxy>
 
     <SourceProxy name="MeshSegSeedSelection"
+                 base_proxygroup="meshseg_base" base_proxyname="MeshSegMeshAlgorithm"
                  class="vtkMeshSegSeedSelection"
                  label="Seed Selection">
       <Documentation short_help="Seed points, one per prominent part."
@@ -371,7 +323,7 @@
       <DoubleVectorProperty name="RadiusFactor" label="Radius Factor"
                             command="SetRadiusFactor" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Filter radius R (eq. 6) as a fraction of the bounding-box diagonal, used when Radius is 0.</Documentation>
+        <Documentation>Filter radius R (eq. 6) as a fraction of the size of the connected component (twice the largest distance of its vertices from their centroid), used when Radius is 0.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1"
                             default_values="0.0" panel_visibility="advanced">
@@ -422,36 +374,6 @@
         <Property name="NumberOfSamples" />
         <Property name="GeodesicMethod" />
       </PropertyGroup>
-      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
-                         command="SetMergeDuplicatePoints" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
-                         command="SetRemoveDegenerateFaces" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
-                         command="SetTriangulatePolygons" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="OrientFaces" label="Orient Faces"
-                         command="SetOrientFaces" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
-      </IntVectorProperty>
-      <PropertyGroup label="Input Cleaning">
-        <Property name="MergeDuplicatePoints" />
-        <Property name="RemoveDegenerateFaces" />
-        <Property name="TriangulatePolygons" />
-        <Property name="OrientFaces" />
-      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
         <!-- The seeds as points (the plugin makes them 12 pixels large). -->
@@ -460,6 +382,7 @@
     </SourceProxy>
 
     <SourceProxy name="MeshSegSegmentation"
+                 base_proxygroup="meshseg_base" base_proxyname="MeshSegMeshAlgorithm"
                  class="vtkMeshSegSegmentation"
                  label="Seed Guided Segmentation">
       <Documentation short_help="Segments a mesh from its seeds."
@@ -568,42 +491,20 @@
         <Property name="MergeNeckRatio" />
         <Property name="ConcaveCreaseFactor" />
       </PropertyGroup>
-      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
-                         command="SetMergeDuplicatePoints" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
-                         command="SetRemoveDegenerateFaces" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
-                         command="SetTriangulatePolygons" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="OrientFaces" label="Orient Faces"
-                         command="SetOrientFaces" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
-      </IntVectorProperty>
-      <PropertyGroup label="Input Cleaning">
-        <Property name="MergeDuplicatePoints" />
-        <Property name="RemoveDegenerateFaces" />
-        <Property name="TriangulatePolygons" />
-        <Property name="OrientFaces" />
-      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
       </Hints>
     </SourceProxy>
 
+    <!-- The one-shot filter declares the step filters' properties again
+         (with the same names, ranges and defaults: the test
+         MeshSegParaView-ProxyDefaults checks them against the C++ defaults).
+         ParaView 5.11 proxies have a single base (base_proxygroup), and its
+         properties come first in the panel: sharing, say, the segmentation
+         weights with MeshSegSegmentation through a base would put them above
+         this filter's seeds. -->
     <SourceProxy name="MeshSegPointGuidedSegmentation"
+                 base_proxygroup="meshseg_base" base_proxyname="MeshSegMeshAlgorithm"
                  class="vtkMeshSegPointGuidedSegmentation"
                  label="Point Guided Segmentation">
       <Documentation short_help="Segments a mesh into meaningful parts."
@@ -653,7 +554,7 @@
       <DoubleVectorProperty name="RadiusFactor" label="Radius Factor"
                             command="SetRadiusFactor" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Seed filter radius as a fraction of the bounding-box diagonal, used when Radius is 0.</Documentation>
+        <Documentation>Seed filter radius as a fraction of the size of the connected component (twice the largest distance of its vertices from their centroid), used when Radius is 0.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1"
                             default_values="0.0" panel_visibility="advanced">
@@ -810,36 +711,6 @@
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
         <Property name="ConcaveCreaseFactor" />
-      </PropertyGroup>
-      <IntVectorProperty name="MergeDuplicatePoints" label="Merge Duplicate Points"
-                         command="SetMergeDuplicatePoints" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Merge points with exactly the same coordinates before computing, so that faces meeting there are neighbours (triangle soups such as STL files repeat each vertex once per face). Results are given to every input point.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="RemoveDegenerateFaces" label="Remove Degenerate Faces"
-                         command="SetRemoveDegenerateFaces" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Leave out faces using a point twice, faces of zero area and repeated faces; they still get the results of a neighbouring face. When off, a face using a point twice is an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="TriangulatePolygons" label="Triangulate Polygons"
-                         command="SetTriangulatePolygons" number_of_elements="1"
-                         default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Triangulate polygons and triangle strips before computing; results are given per input cell. When off, they are an error.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="OrientFaces" label="Orient Faces"
-                         command="SetOrientFaces" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Write the faces consistently oriented (outward on closed parts), as the computation uses them, instead of as in the input. The order of the cells does not change.</Documentation>
-      </IntVectorProperty>
-      <PropertyGroup label="Input Cleaning">
-        <Property name="MergeDuplicatePoints" />
-        <Property name="RemoveDegenerateFaces" />
-        <Property name="TriangulatePolygons" />
-        <Property name="OrientFaces" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh Segmentation" />
