@@ -29,7 +29,7 @@ set(private_names
   vtkMeshSegInputMapping
   vtkMeshSegOutputArrays
   )
-set(private_sources ${private_names})
+set(private_sources ${private_names} vtkMeshSegDistributedMeshMerge)
 list(TRANSFORM private_sources PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
 list(TRANSFORM private_sources APPEND ".cxx")
 set(private_headers ${private_names})

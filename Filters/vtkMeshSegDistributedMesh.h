@@ -11,7 +11,8 @@
  * back its own piece with the arrays the filter added.
  *
  * Execute is the whole of it; MergePieces, PieceArrays and AddPieceArrays
- * are its steps, public so that they can be tested without MPI.
+ * are its steps, public so that they can be tested without MPI
+ * (vtkMeshSegDistributedMeshMerge.cxx holds MergePieces).
  */
 #ifndef vtkMeshSegDistributedMesh_h
 #define vtkMeshSegDistributedMesh_h
@@ -22,6 +23,8 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkDataArray;
+class vtkDataSetAttributes;
 class vtkInformation;
 class vtkInformationVector;
 class vtkPolyData;
@@ -91,6 +94,10 @@ public:
   /// `output` becomes `piece` (shallow copy) plus the arrays of `carrier`
   /// (which are renamed and moved, not copied).
   static void AddPieceArrays(vtkPolyData* carrier, vtkPolyData* piece, vtkPolyData* output);
+
+  /// The global ids of `data`: its GlobalIds attribute, else the array
+  /// `name`; null when neither is there (or has several components).
+  static vtkDataArray* GlobalIds(vtkDataSetAttributes* data, const char* name);
 };
 
 #endif

@@ -17,6 +17,7 @@ set(meshseg_core_sources
   Geodesic.cxx
   HeatGeodesic.cxx
   IntrinsicDelaunay.cxx
+  LongEdgeRefinement.cxx
   Pipeline.cxx
   RegionGraph.cxx
   RegionMerging.cxx

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshseg/HeatGeodesic.h"
 
+#include "meshseg/BlockLDLT.h"
+#include "meshseg/LongEdgeRefinement.h"
+
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
-#include <cstring>
 #include <exception>
 #include <thread>
 #include <utility>
@@ -45,227 +46,6 @@ ProgressCallback SubRange(const ProgressCallback& progress, double lo, double hi
   return [progress, lo, hi](double f) { return progress(lo + (hi - lo) * f); };
 }
 
-// Splits edges longer than maxLength at their midpoints, in passes, until
-// none is left or more than maxAdded vertices would be added. In a pass every
-// long edge gets one midpoint (shared by all its faces, so the mesh stays
-// conforming, also at non-manifold edges); a face with k split edges becomes
-// k + 1 triangles (k = 2: the quadrilateral left over is cut along its shorter
-// diagonal), keeping the face's orientation. Input vertices keep their ids.
-void RefineLongEdges(const Points& V, const Triangles& F, double maxLength, Index maxAdded,
-  std::vector<double>& P, std::vector<Index>& T)
-{
-  const Index nv0 = static_cast<Index>(V.rows());
-  P.assign(V.data(), V.data() + 3 * V.rows());
-  T.assign(F.data(), F.data() + 3 * F.rows());
-  auto dist = [&P](Index a, Index b) {
-    const double dx = P[3 * a] - P[3 * b];
-    const double dy = P[3 * a + 1] - P[3 * b + 1];
-    const double dz = P[3 * a + 2] - P[3 * b + 2];
-    return std::sqrt(dx * dx + dy * dy + dz * dz);
-  };
-  std::vector<std::pair<std::uint64_t, Index>> keys;
-  std::vector<Index> mid;
-  std::vector<Index> next;
-  for (int pass = 0; pass < 64; ++pass)
-  {
-    const size_t nh = T.size();
-    keys.resize(nh);
-    for (size_t h = 0; h < nh; ++h)
-    {
-      const std::uint64_t a = static_cast<std::uint64_t>(T[h]);
-      const std::uint64_t b = static_cast<std::uint64_t>(T[h % 3 == 2 ? h - 2 : h + 1]);
-      keys[h] = { (std::min(a, b) << 32) | std::max(a, b), static_cast<Index>(h) };
-    }
-    std::sort(keys.begin(), keys.end());
-    // Count the long edges first, to respect the vertex budget.
-    Index nLong = 0;
-    for (size_t k = 0; k < nh; ++k)
-    {
-      if ((k == 0 || keys[k].first != keys[k - 1].first) &&
-        dist(static_cast<Index>(keys[k].first >> 32), static_cast<Index>(keys[k].first & 0xFFFFFFFFu)) > maxLength)
-      {
-        ++nLong;
-      }
-    }
-    const Index added = static_cast<Index>(P.size() / 3) - nv0;
-    if (nLong == 0 || added + nLong > maxAdded)
-    {
-      break;
-    }
-    mid.assign(nh, -1);
-    for (size_t k = 0; k < nh;)
-    {
-      size_t e = k;
-      while (e < nh && keys[e].first == keys[k].first)
-      {
-        ++e;
-      }
-      const Index a = static_cast<Index>(keys[k].first >> 32);
-      const Index b = static_cast<Index>(keys[k].first & 0xFFFFFFFFu);
-      if (dist(a, b) > maxLength)
-      {
-        const Index id = static_cast<Index>(P.size() / 3);
-        for (int c = 0; c < 3; ++c)
-        {
-          P.push_back(0.5 * (P[3 * a + c] + P[3 * b + c]));
-        }
-        for (size_t q = k; q < e; ++q)
-        {
-          mid[keys[q].second] = id;
-        }
-      }
-      k = e;
-    }
-    next.clear();
-    next.reserve(2 * T.size());
-    auto tri = [&next](Index a, Index b, Index c) {
-      next.push_back(a);
-      next.push_back(b);
-      next.push_back(c);
-    };
-    for (size_t f = 0; 3 * f < T.size(); ++f)
-    {
-      const Index v[3] = { T[3 * f], T[3 * f + 1], T[3 * f + 2] };
-      const Index m[3] = { mid[3 * f], mid[3 * f + 1], mid[3 * f + 2] }; // m[c] on edge v[c] v[c+1]
-      const int k = (m[0] >= 0) + (m[1] >= 0) + (m[2] >= 0);
-      if (k == 0)
-      {
-        tri(v[0], v[1], v[2]);
-        continue;
-      }
-      if (k == 3)
-      {
-        tri(v[0], m[0], m[2]);
-        tri(m[0], v[1], m[1]);
-        tri(m[2], m[1], v[2]);
-        tri(m[0], m[1], m[2]);
-        continue;
-      }
-      // Rotate: k = 1 -> the split edge is edge 0; k = 2 -> the unsplit
-      // edge is edge 2.
-      int r = 0;
-      if (k == 1)
-      {
-        while (m[r] < 0)
-        {
-          ++r;
-        }
-      }
-      else
-      {
-        while (m[(r + 2) % 3] >= 0)
-        {
-          ++r;
-        }
-      }
-      const Index a = v[r];
-      const Index b = v[(r + 1) % 3];
-      const Index c = v[(r + 2) % 3];
-      const Index mab = m[r];
-      if (k == 1)
-      {
-        tri(a, mab, c);
-        tri(mab, b, c);
-        continue;
-      }
-      const Index mbc = m[(r + 1) % 3];
-      tri(mab, b, mbc);
-      if (dist(a, mbc) <= dist(mab, c))
-      {
-        tri(a, mab, mbc);
-        tri(a, mbc, c);
-      }
-      else
-      {
-        tri(a, mab, c);
-        tri(mab, mbc, c);
-      }
-    }
-    T.swap(next);
-  }
-}
-// Solves A X = B in place for a block of m right-hand sides stored row-major
-// in x (n rows of m values), with A = P^T L D L^T P factorised by
-// Eigen::SimplicialLDLT (L unit lower triangular, stored without its
-// diagonal in compressed columns). Eigen's own solve takes one column at a
-// time and so reads the whole factor once per right-hand side; here each
-// entry of L is read once per block and applied to m contiguous values.
-// Every column goes through the same operations in the same order whatever
-// m is, so a set's result does not depend on the block it was solved in.
-template <class Chol>
-void SolveLDLT(const Chol& chol, std::vector<double>& x, Index n, Index m, std::vector<double>& y)
-{
-  const std::size_t rowBytes = sizeof(double) * static_cast<std::size_t>(m);
-  y.resize(static_cast<std::size_t>(n) * m);
-  const auto& perm = chol.permutationP().indices();
-  const auto& permInv = chol.permutationPinv().indices();
-  if (perm.size() > 0)
-  {
-    for (Index i = 0; i < n; ++i) // y = P x
-    {
-      std::memcpy(y.data() + static_cast<std::size_t>(perm[i]) * m,
-        x.data() + static_cast<std::size_t>(i) * m, rowBytes);
-    }
-  }
-  else
-  {
-    y = x;
-  }
-  const auto& L = chol.matrixL().nestedExpression();
-  const auto* outer = L.outerIndexPtr();
-  const auto* nnz = L.innerNonZeroPtr(); // null when compressed
-  const auto* inner = L.innerIndexPtr();
-  const double* value = L.valuePtr();
-  auto end = [&](Index j) { return nnz ? outer[j] + nnz[j] : outer[j + 1]; };
-  for (Index j = 0; j < n; ++j) // L z = y (forward, column oriented)
-  {
-    const double* yj = y.data() + static_cast<std::size_t>(j) * m;
-    for (auto p = outer[j]; p < end(j); ++p)
-    {
-      double* yi = y.data() + static_cast<std::size_t>(inner[p]) * m;
-      const double l = value[p];
-      for (Index c = 0; c < m; ++c)
-      {
-        yi[c] -= l * yj[c];
-      }
-    }
-  }
-  const auto& D = chol.vectorD();
-  for (Index j = 0; j < n; ++j)
-  {
-    double* yj = y.data() + static_cast<std::size_t>(j) * m;
-    const double d = D[j];
-    for (Index c = 0; c < m; ++c)
-    {
-      yj[c] /= d;
-    }
-  }
-  for (Index j = n - 1; j >= 0; --j) // L^T w = z (backward, dot products)
-  {
-    double* yj = y.data() + static_cast<std::size_t>(j) * m;
-    for (auto p = outer[j]; p < end(j); ++p)
-    {
-      const double* yi = y.data() + static_cast<std::size_t>(inner[p]) * m;
-      const double l = value[p];
-      for (Index c = 0; c < m; ++c)
-      {
-        yj[c] -= l * yi[c];
-      }
-    }
-  }
-  if (permInv.size() > 0)
-  {
-    for (Index i = 0; i < n; ++i) // x = P^-1 w
-    {
-      std::memcpy(x.data() + static_cast<std::size_t>(permInv[i]) * m,
-        y.data() + static_cast<std::size_t>(i) * m, rowBytes);
-    }
-  }
-  else
-  {
-    x = y;
-  }
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -297,23 +77,9 @@ HeatGeodesicSolver::HeatGeodesicSolver(
   std::vector<Index> refinedT;
   // Only together with the iDT: the split triangles can be poor, and only
   // the flips repair them (without flips, refinement makes results worse).
-  if (opts.IntrinsicDelaunay && opts.RefineLongEdges > 0.0 && F.rows() > 0)
+  if (opts.IntrinsicDelaunay && opts.RefineLongEdges > 0.0)
   {
-    // Median over the face edges (interior edges counted twice: immaterial).
-    std::vector<double> lengths(3 * static_cast<size_t>(F.rows()));
-    for (Index f = 0; f < static_cast<Index>(F.rows()); ++f)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        lengths[3 * f + c] = (V.row(F(f, c)) - V.row(F(f, (c + 1) % 3))).norm();
-      }
-    }
-    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-    const double median = lengths[lengths.size() / 2];
-    if (median > 0.0)
-    {
-      RefineLongEdges(V, F, opts.RefineLongEdges * median, this->NV, refinedP, refinedT);
-    }
+    RefineLongEdges(V, F, opts.RefineLongEdges, this->NV, refinedP, refinedT);
   }
   const bool refined = !refinedP.empty() && refinedP.size() / 3 > static_cast<size_t>(this->NV);
   const Index nv = refined ? static_cast<Index>(refinedP.size() / 3) : this->NV;
@@ -349,10 +115,21 @@ HeatGeodesicSolver::HeatGeodesicSolver(
   this->SecondsDelaunay = SecondsSince(start);
   ReportProgress(progress, 0.3);
 
+  // 2. Per-face data, components and boundary; 3. the systems, factorised.
+  start = Clock::now();
+  const std::vector<double> mass = this->BuildFaceData(tri);
+  this->Factorize(mass, start, progress);
+  ReportProgress(progress, 1.0);
+}
+
+//------------------------------------------------------------------------------
+std::vector<double> HeatGeodesicSolver::BuildFaceData(const IntrinsicTriangulation& tri)
+{
+  const Index nv = this->NVI;
+  const Options& opts = this->Opts;
   // 2. Per-face data on the intrinsic triangles. Corner c has the cotangent
   //    cot_c = (l_c^2 + l_{c+2}^2 - l_{c+1}^2) / (4A), l_c being the length
   //    of the edge from corner c to corner c+1 (law of cosines / area).
-  start = Clock::now();
   const Index nf = tri.NumberOfFaces();
   this->FaceV.reserve(3 * static_cast<size_t>(nf));
   this->FaceCot.reserve(3 * static_cast<size_t>(nf));
@@ -394,7 +171,6 @@ HeatGeodesicSolver::HeatGeodesicSolver(
       }
     }
   }
-  const Index nGood = static_cast<Index>(this->FaceInv2A.size());
 
   // Components numbered in the order of their smallest vertex; the pinned
   // vertex of a component is its smallest vertex. A vertex without mass
@@ -431,7 +207,16 @@ HeatGeodesicSolver::HeatGeodesicSolver(
       }
     }
   }
+  return mass;
+}
 
+//------------------------------------------------------------------------------
+void HeatGeodesicSolver::Factorize(const std::vector<double>& mass,
+  std::chrono::steady_clock::time_point start, const ProgressCallback& progress)
+{
+  const Index nv = this->NVI;
+  const Options& opts = this->Opts;
+  const Index nGood = static_cast<Index>(this->FaceInv2A.size());
   // 3. Assembly. L_ij = -(cot a + cot b)/2 summed per face corner: the edge
   //    from corner c to c+1 has weight cot_{c+2}/2. Self-edges of the
   //    intrinsic mesh (i == j) add +w-w+w-w = 0, as they should.
@@ -577,7 +362,6 @@ HeatGeodesicSolver::HeatGeodesicSolver(
     this->HeatDirichlet = std::move(factors[1]);
   }
   this->SecondsFactor = SecondsSince(start);
-  ReportProgress(progress, 1.0);
 }
 
 //------------------------------------------------------------------------------

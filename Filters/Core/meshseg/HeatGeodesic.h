@@ -78,6 +78,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -221,6 +222,16 @@ private:
   // distance = phi (stride apart in memory) shifted to 0 at the sources.
   void ShiftToDistance(const std::vector<Index>& sources, const double* phi, Index stride,
     std::vector<double>& distance) const;
+
+  /// Construction, step 2: the per-face data (FaceV, FaceCot, FaceInv2A)
+  /// of the non-degenerate triangles of `tri`, the components with their
+  /// pinned vertices, the boundary vertices (Average); returns the lumped
+  /// mass per vertex.
+  std::vector<double> BuildFaceData(const IntrinsicTriangulation& tri);
+  /// Construction, step 3: assembles and factorises the heat and Poisson
+  /// systems (concurrently when threads allow); `start` times the assembly.
+  void Factorize(const std::vector<double>& mass, std::chrono::steady_clock::time_point start,
+    const ProgressCallback& progress);
 
   Index NV = 0;  // input vertices (the first NV internal vertices)
   Index NVI = 0; // internal vertices (input + refinement)
