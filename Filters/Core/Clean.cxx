@@ -50,7 +50,12 @@ std::string CleanMeshResult::Summary() const
   return os.str();
 }
 
-CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOptions& options)
+namespace
+{
+using FaceVertices = std::vector<std::array<Index, 3>>;
+
+/// Throws meshseg::Error for a non-finite point or a face index out of range.
+void CheckInput(const Points& V, const Triangles& F)
 {
   const Index nv = static_cast<Index>(V.rows());
   const Index nf = static_cast<Index>(F.rows());
@@ -77,7 +82,13 @@ CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOption
     }
   }
 
-  CleanMeshResult r;
+}
+
+/// Merges points of equal coordinates (MergeDuplicatePoints): the point
+/// maps, MergedPoints and r.V.
+void MergePoints(const Points& V, const CleanOptions& options, CleanMeshResult& r)
+{
+  const Index nv = static_cast<Index>(V.rows());
   // Points: sort by coordinates (then id) and merge runs of equal ones into
   // the smallest id. Sorting rather than hashing keeps it deterministic.
   r.PointToClean.assign(static_cast<std::size_t>(nv), -1);
@@ -126,7 +137,13 @@ CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOption
     r.V.row(c) = V.row(r.CleanToPoint[static_cast<std::size_t>(c)]);
   }
 
-  // Faces in clean vertex ids; first the faces that cannot be triangles.
+}
+
+/// Every face in clean vertex ids; faces using a point twice and faces of
+/// zero area marked (r.Fates) and counted.
+FaceVertices ClassifyFaces(const Triangles& F, const CleanOptions& options, CleanMeshResult& r)
+{
+  const Index nf = static_cast<Index>(F.rows());
   r.Fates.assign(static_cast<std::size_t>(nf), FaceFate::Kept);
   std::vector<std::array<Index, 3>> faces(static_cast<std::size_t>(nf));
   for (Index f = 0; f < nf; ++f)
@@ -165,7 +182,15 @@ CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOption
     }
   }
 
-  // Repeated faces: the same three vertices as an earlier face that is kept.
+  return faces;
+}
+
+/// For each kept face repeating an earlier kept face's vertices, that
+/// earlier face (-1 otherwise); such faces are marked Duplicate.
+std::vector<Index> FindRepeatedFaces(
+  const FaceVertices& faces, const CleanOptions& options, CleanMeshResult& r)
+{
+  const Index nf = static_cast<Index>(faces.size());
   std::vector<Index> repeats(static_cast<std::size_t>(nf), -1);
   if (options.RemoveDegenerateFaces)
   {
@@ -202,6 +227,15 @@ CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOption
     }
   }
 
+  return repeats;
+}
+
+/// The kept faces as r.F with the face maps; returns, per clean vertex, the
+/// first clean face using it (-1 for none).
+std::vector<Index> KeepFaces(const FaceVertices& faces, CleanMeshResult& r)
+{
+  const Index nf = static_cast<Index>(faces.size());
+  const Index ncv = static_cast<Index>(r.V.rows());
   r.FaceToClean.assign(static_cast<std::size_t>(nf), -1);
   for (Index f = 0; f < nf; ++f)
   {
@@ -226,8 +260,15 @@ CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOption
       }
     }
   }
-  // Removed faces take their results from the face they repeat, else from
-  // a clean face at one of their vertices.
+  return firstFace;
+}
+
+/// Removed faces take their results from the face they repeat, else from a
+/// clean face at one of their vertices.
+void MapRemovedFaces(const FaceVertices& faces, const std::vector<Index>& repeats,
+  const std::vector<Index>& firstFace, CleanMeshResult& r)
+{
+  const Index nf = static_cast<Index>(faces.size());
   for (Index f = 0; f < nf; ++f)
   {
     const FaceFate fate = r.Fates[static_cast<std::size_t>(f)];
@@ -252,11 +293,18 @@ CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOption
     }
   }
 
-  // Removed faces away from every clean face (a stray sliver, a cluster of
-  // degenerate faces) take the face at the clean vertex nearest to their
-  // first point, so that every face gets results. Vertices with a face are
-  // sorted by x and searched outwards from the query's x until the gap in x
-  // exceeds the best distance.
+}
+
+/// Removed faces away from every clean face (a stray sliver, a cluster of
+/// degenerate faces) take the face at the clean vertex nearest to their
+/// first point, so that every face gets results. Vertices with a face are
+/// sorted by x and searched outwards from the query's x until the gap in x
+/// exceeds the best distance.
+void MapStrayFaces(const FaceVertices& faces, const std::vector<Index>& firstFace, CleanMeshResult& r)
+{
+  const Index nf = static_cast<Index>(faces.size());
+  const Index ncv = static_cast<Index>(r.V.rows());
+  const Index ncf = static_cast<Index>(r.F.rows());
   std::vector<Index> stray;
   for (Index f = 0; f < nf; ++f)
   {
@@ -317,6 +365,19 @@ CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOption
       r.FaceToClean[static_cast<std::size_t>(f)] = firstFace[static_cast<std::size_t>(nearest)];
     }
   }
+}
+} // namespace
+
+CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOptions& options)
+{
+  CheckInput(V, F);
+  CleanMeshResult r;
+  MergePoints(V, options, r);
+  const FaceVertices faces = ClassifyFaces(F, options, r);
+  const std::vector<Index> repeats = FindRepeatedFaces(faces, options, r);
+  const std::vector<Index> firstFace = KeepFaces(faces, r);
+  MapRemovedFaces(faces, repeats, firstFace, r);
+  MapStrayFaces(faces, firstFace, r);
   return r;
 }
 

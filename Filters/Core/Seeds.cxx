@@ -101,65 +101,10 @@ double ConcaveCostToTargets(const TriMeshTopology& topo, const std::vector<doubl
   return result;
 }
 
-} // namespace
-
-double DirectedHausdorffDistance(const Points& P, const std::vector<Index>& X, const std::vector<Index>& Y)
-{
-  CheckIndices(X, static_cast<Index>(P.rows()), "X");
-  CheckIndices(Y, static_cast<Index>(P.rows()), "Y");
-  double h = 0.0;
-  for (Index x : X)
-  {
-    double m = kInf;
-    for (Index y : Y)
-    {
-      m = std::min(m, (P.row(x) - P.row(y)).norm());
-    }
-    h = std::max(h, m);
-  }
-  return h;
-}
-
-double HausdorffDistance(const Points& P, const std::vector<Index>& X, const std::vector<Index>& Y)
-{
-  return std::max(DirectedHausdorffDistance(P, X, Y), DirectedHausdorffDistance(P, Y, X));
-}
-
-Index HausdorffLuckyPoint(const Points& P, const std::vector<Index>& seeds,
-  const std::vector<Index>& candidates, double* score)
-{
-  if (seeds.empty())
-  {
-    throw Error("HausdorffLuckyPoint: the seed set is empty");
-  }
-  CheckIndices(seeds, static_cast<Index>(P.rows()), "seed");
-  CheckIndices(candidates, static_cast<Index>(P.rows()), "candidate");
-  Index best = -1;
-  double bestScore = -1.0;
-  for (Index t : candidates)
-  {
-    double m = kInf;
-    for (Index s : seeds)
-    {
-      m = std::min(m, (P.row(t) - P.row(s)).norm());
-    }
-    if (m > bestScore || (m == bestScore && t < best))
-    {
-      bestScore = m;
-      best = t;
-    }
-  }
-  if (score)
-  {
-    *score = best >= 0 ? bestScore : 0.0;
-  }
-  return best;
-}
-
-SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
+/// Throws meshseg::Error for input SelectSeeds cannot use.
+void CheckInput(const TriMeshTopology& topo, const Points& V,
   const std::vector<double>& averageGeodesic, const std::vector<unsigned char>& featurePoint,
-  const SeedOptions& options, const ProgressCallback& progress,
-  const std::vector<double>* minCurvature)
+  const SeedOptions& options, const std::vector<double>* minCurvature)
 {
   ValidateOptions(options);
   if (minCurvature && static_cast<Index>(minCurvature->size()) != topo.NumVertices())
@@ -194,12 +139,21 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
   {
     throw Error("SelectSeeds: V has non-finite coordinates");
   }
-  ReportProgress(progress, 0.0);
+}
 
-  // Components (vertices sorted by id within each).
+/// The vertices of each component, sorted by id: Vertices[Offsets[c] ..
+/// Offsets[c + 1]).
+struct ComponentVertices
+{
+  std::vector<Index> Offsets;
+  std::vector<Index> Vertices;
+};
+
+ComponentVertices GroupByComponent(const TriMeshTopology& topo)
+{
+  const Index nv = topo.NumVertices();
   const Index nc = topo.NumComponents();
   const std::vector<Index>& comp = topo.VertexComponents();
-  const Eigen::VectorXd& area = topo.VertexAreas();
   std::vector<Index> off(static_cast<size_t>(nc) + 1, 0);
   for (Index v = 0; v < nv; ++v)
   {
@@ -218,125 +172,134 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
     }
   }
 
-  SeedResult out;
-  std::vector<ComponentRun> runs;
-  std::vector<double> minDist; // per candidate of the current component
-  std::vector<char> alive;
-  std::vector<Index> cand;
-  for (Index c = 0; c < nc; ++c)
+  return { std::move(off), std::move(verts) };
+}
+
+/// Scratch arrays of ComponentSequence, kept between components.
+struct SequenceScratch
+{
+  std::vector<double> MinDist; // per candidate of the current component
+  std::vector<char> Alive;
+  std::vector<Index> Candidates;
+};
+
+/// One component [b, e) (with faces): its size, centre (eq. 3), basic point
+/// (eq. 4) and lucky points (eqs. 5, 6), before the budget is applied.
+ComponentRun ComponentSequence(Index c, const Index* b, const Index* e, const Points& V,
+  const Eigen::VectorXd& area, const std::vector<double>& averageGeodesic,
+  const std::vector<unsigned char>& featurePoint, const SeedOptions& options,
+  SequenceScratch& scratch)
+{
+  std::vector<double>& minDist = scratch.MinDist;
+  std::vector<char>& alive = scratch.Alive;
+  std::vector<Index>& cand = scratch.Candidates;
+  ComponentRun run;
+  run.Label = c;
+  // Area-weighted centroid (uniform weights if all areas vanish) and D_c.
+  double wsum = 0.0;
+  for (const Index* q = b; q != e; ++q)
   {
-    const Index* b = verts.data() + off[c];
-    const Index* e = verts.data() + off[c + 1];
-    if (topo.IsIsolated(*b))
-    {
-      continue; // a component with faces has no isolated vertex
-    }
-    ComponentRun run;
-    run.Label = c;
-    // Area-weighted centroid (uniform weights if all areas vanish) and D_c.
-    double wsum = 0.0;
-    for (const Index* q = b; q != e; ++q)
-    {
-      wsum += area[*q];
-    }
-    run.Area = wsum;
-    const bool uniform = !(wsum > 0.0);
-    Eigen::RowVector3d g = Eigen::RowVector3d::Zero();
-    for (const Index* q = b; q != e; ++q)
-    {
-      g += (uniform ? 1.0 : area[*q]) * V.row(*q);
-    }
-    g /= uniform ? static_cast<double>(e - b) : wsum;
-    double r2 = 0.0;
-    for (const Index* q = b; q != e; ++q)
-    {
-      r2 = std::max(r2, (V.row(*q) - g).squaredNorm());
-    }
-    run.Size = 2.0 * std::sqrt(r2);
-    const double R = options.Radius > 0.0 ? options.Radius : options.RadiusFactor * run.Size;
-
-    // Centre (eq. 3), ties by id.
-    Index vc = *b;
-    for (const Index* q = b; q != e; ++q)
-    {
-      if (averageGeodesic[*q] < averageGeodesic[vc])
-      {
-        vc = *q;
-      }
-    }
-    run.Centre = vc;
-    out.Centres.push_back(vc);
-
-    cand.clear();
-    for (const Index* q = b; q != e; ++q)
-    {
-      if (featurePoint[*q])
-      {
-        cand.push_back(*q);
-      }
-    }
-    run.NumCandidates = static_cast<Index>(cand.size());
-    out.NumberOfCandidates += run.NumCandidates;
-    if (!cand.empty())
-    {
-      // Basic point (eq. 4): farthest candidate from v_c, ties by id.
-      Index vb = -1;
-      double best = -1.0;
-      for (Index t : cand)
-      {
-        const double d = (V.row(t) - V.row(vc)).norm();
-        if (d > best)
-        {
-          best = d;
-          vb = t;
-        }
-      }
-      run.Sequence.push_back(vb);
-      run.Score.push_back(kInf);
-      // Lucky points: filter by the newest seed (eq. 6), then the candidate
-      // farthest from the seeds (eq. 5, see Seeds.h), incrementally.
-      const size_t nt = cand.size();
-      minDist.assign(nt, kInf);
-      alive.assign(nt, 1);
-      Index newest = vb;
-      while (static_cast<int>(run.Sequence.size()) < options.MaximumNumberOfSeeds)
-      {
-        size_t arg = nt;
-        double score = -1.0;
-        for (size_t i = 0; i < nt; ++i)
-        {
-          if (!alive[i])
-          {
-            continue;
-          }
-          const double d = (V.row(cand[i]) - V.row(newest)).norm();
-          if (cand[i] == newest || d < R)
-          {
-            alive[i] = 0;
-            continue;
-          }
-          minDist[i] = std::min(minDist[i], d);
-          if (minDist[i] > score) // cand is sorted by id: ties keep the smaller id
-          {
-            score = minDist[i];
-            arg = i;
-          }
-        }
-        if (arg == nt)
-        {
-          break;
-        }
-        newest = cand[arg];
-        run.Sequence.push_back(newest);
-        run.Score.push_back(score);
-      }
-    }
-    runs.push_back(std::move(run));
+    wsum += area[*q];
   }
-  ReportProgress(progress, 0.3);
+  run.Area = wsum;
+  const bool uniform = !(wsum > 0.0);
+  Eigen::RowVector3d g = Eigen::RowVector3d::Zero();
+  for (const Index* q = b; q != e; ++q)
+  {
+    g += (uniform ? 1.0 : area[*q]) * V.row(*q);
+  }
+  g /= uniform ? static_cast<double>(e - b) : wsum;
+  double r2 = 0.0;
+  for (const Index* q = b; q != e; ++q)
+  {
+    r2 = std::max(r2, (V.row(*q) - g).squaredNorm());
+  }
+  run.Size = 2.0 * std::sqrt(r2);
+  const double R = options.Radius > 0.0 ? options.Radius : options.RadiusFactor * run.Size;
 
-  // Budget: basic points by decreasing area (ties by label), then lucky
-  // points by decreasing score (ties by label, then selection order).
+  // Centre (eq. 3), ties by id.
+  Index vc = *b;
+  for (const Index* q = b; q != e; ++q)
+  {
+    if (averageGeodesic[*q] < averageGeodesic[vc])
+    {
+      vc = *q;
+    }
+  }
+  run.Centre = vc;
+
+  cand.clear();
+  for (const Index* q = b; q != e; ++q)
+  {
+    if (featurePoint[*q])
+    {
+      cand.push_back(*q);
+    }
+  }
+  run.NumCandidates = static_cast<Index>(cand.size());
+  if (!cand.empty())
+  {
+    // Basic point (eq. 4): farthest candidate from v_c, ties by id.
+    Index vb = -1;
+    double best = -1.0;
+    for (Index t : cand)
+    {
+      const double d = (V.row(t) - V.row(vc)).norm();
+      if (d > best)
+      {
+        best = d;
+        vb = t;
+      }
+    }
+    run.Sequence.push_back(vb);
+    run.Score.push_back(kInf);
+    // Lucky points: filter by the newest seed (eq. 6), then the candidate
+    // farthest from the seeds (eq. 5, see Seeds.h), incrementally.
+    const size_t nt = cand.size();
+    minDist.assign(nt, kInf);
+    alive.assign(nt, 1);
+    Index newest = vb;
+    while (static_cast<int>(run.Sequence.size()) < options.MaximumNumberOfSeeds)
+    {
+      size_t arg = nt;
+      double score = -1.0;
+      for (size_t i = 0; i < nt; ++i)
+      {
+        if (!alive[i])
+        {
+          continue;
+        }
+        const double d = (V.row(cand[i]) - V.row(newest)).norm();
+        if (cand[i] == newest || d < R)
+        {
+          alive[i] = 0;
+          continue;
+        }
+        minDist[i] = std::min(minDist[i], d);
+        if (minDist[i] > score) // cand is sorted by id: ties keep the smaller id
+        {
+          score = minDist[i];
+          arg = i;
+        }
+      }
+      if (arg == nt)
+      {
+        break;
+      }
+      newest = cand[arg];
+      run.Sequence.push_back(newest);
+      run.Score.push_back(score);
+    }
+  }
+  return run;
+}
+
+/// The budget: basic points by decreasing component area (ties by label),
+/// then lucky points by decreasing score (ties by label, then selection
+/// order), MaximumNumberOfSeeds in all. Returns the seeds taken per run.
+std::vector<Index> ApplyBudget(
+  const std::vector<ComponentRun>& runs, const SeedOptions& options, SeedResult& out)
+{
   const int M = options.MaximumNumberOfSeeds;
   std::vector<size_t> order;
   for (size_t r = 0; r < runs.size(); ++r)
@@ -400,71 +363,169 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
     ++taken[en.Run];
     ++used;
   }
-  ReportProgress(progress, 0.4);
+  return taken;
+}
 
-  // Centre rule.
+/// The centre rule (see Seeds.h): each component's centre becomes a seed
+/// when a concave crease separates it from every seed of its component.
+void ApplyCentreRule(const TriMeshTopology& topo, const Points& V,
+  const std::vector<ComponentRun>& runs, const std::vector<Index>& taken,
+  const ComponentVertices& groups, const SeedOptions& options,
+  const std::vector<double>* minCurvature, const ProgressCallback& progress, SeedResult& out)
+{
+  const Index nv = topo.NumVertices();
+  const std::vector<Index>& off = groups.Offsets;
+  const std::vector<Index>& verts = groups.Vertices;
+  std::vector<char> isSeed(nv, 0);
+  for (Index s : out.Seeds)
+  {
+    isSeed[s] = 1;
+  }
+  bool needCurvature = false;
+  for (size_t r = 0; r < runs.size(); ++r)
+  {
+    needCurvature = needCurvature || (taken[r] > 0 && !isSeed[runs[r].Centre]);
+  }
+  // The given curvatures, else fitted here (only when the rule needs them).
+  std::vector<double> fitted;
+  const std::vector<double>* kmin = minCurvature;
+  if (needCurvature && !kmin)
+  {
+    ProgressCallback sub;
+    if (progress)
+    {
+      sub = [&progress](double x) { return progress(0.4 + 0.5 * x); };
+    }
+    fitted = ComputeCurvatures(topo, V, CurvatureOptions{}, sub).MinCurvature;
+    kmin = &fitted;
+  }
+  std::vector<double> concavity(nv, 0.0);
+  ShortestPathSearch search(nv);
+  std::vector<char> target(nv, 0);
+  std::vector<Index> centreSeeds;
+  for (size_t r = 0; r < runs.size(); ++r)
+  {
+    const ComponentRun& run = runs[r];
+    if (run.NumCandidates == 0)
+    {
+      centreSeeds.push_back(run.Centre); // vacuously separated (see Seeds.h)
+      continue;
+    }
+    if (taken[r] == 0 || isSeed[run.Centre])
+    {
+      continue;
+    }
+    const Index* b = verts.data() + off[run.Label];
+    const Index* e = verts.data() + off[run.Label + 1];
+    const double floor = run.Size > 0.0 ? options.CentreCurvatureFloor / run.Size : 0.0;
+    for (const Index* q = b; q != e; ++q)
+    {
+      concavity[*q] = std::max(0.0, -(*kmin)[*q] - floor);
+      target[*q] = isSeed[*q];
+    }
+    const double cost =
+      ConcaveCostToTargets(topo, concavity, run.Centre, target, options.CentreConcavity, search);
+    if (cost >= options.CentreConcavity)
+    {
+      centreSeeds.push_back(run.Centre);
+    }
+    ReportProgress(progress, 0.9 + 0.1 * static_cast<double>(r + 1) / runs.size());
+  }
+  for (Index v : centreSeeds)
+  {
+    out.Seeds.push_back(v);
+    out.Roles.push_back(SeedRole::Centre);
+  }
+}
+
+} // namespace
+
+double DirectedHausdorffDistance(const Points& P, const std::vector<Index>& X, const std::vector<Index>& Y)
+{
+  CheckIndices(X, static_cast<Index>(P.rows()), "X");
+  CheckIndices(Y, static_cast<Index>(P.rows()), "Y");
+  double h = 0.0;
+  for (Index x : X)
+  {
+    double m = kInf;
+    for (Index y : Y)
+    {
+      m = std::min(m, (P.row(x) - P.row(y)).norm());
+    }
+    h = std::max(h, m);
+  }
+  return h;
+}
+
+double HausdorffDistance(const Points& P, const std::vector<Index>& X, const std::vector<Index>& Y)
+{
+  return std::max(DirectedHausdorffDistance(P, X, Y), DirectedHausdorffDistance(P, Y, X));
+}
+
+Index HausdorffLuckyPoint(const Points& P, const std::vector<Index>& seeds,
+  const std::vector<Index>& candidates, double* score)
+{
+  if (seeds.empty())
+  {
+    throw Error("HausdorffLuckyPoint: the seed set is empty");
+  }
+  CheckIndices(seeds, static_cast<Index>(P.rows()), "seed");
+  CheckIndices(candidates, static_cast<Index>(P.rows()), "candidate");
+  Index best = -1;
+  double bestScore = -1.0;
+  for (Index t : candidates)
+  {
+    double m = kInf;
+    for (Index s : seeds)
+    {
+      m = std::min(m, (P.row(t) - P.row(s)).norm());
+    }
+    if (m > bestScore || (m == bestScore && t < best))
+    {
+      bestScore = m;
+      best = t;
+    }
+  }
+  if (score)
+  {
+    *score = best >= 0 ? bestScore : 0.0;
+  }
+  return best;
+}
+
+SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
+  const std::vector<double>& averageGeodesic, const std::vector<unsigned char>& featurePoint,
+  const SeedOptions& options, const ProgressCallback& progress,
+  const std::vector<double>* minCurvature)
+{
+  CheckInput(topo, V, averageGeodesic, featurePoint, options, minCurvature);
+  ReportProgress(progress, 0.0);
+
+  // Per component: centre, basic point, lucky points.
+  const ComponentVertices groups = GroupByComponent(topo);
+  SeedResult out;
+  std::vector<ComponentRun> runs;
+  SequenceScratch scratch;
+  for (Index c = 0; c < topo.NumComponents(); ++c)
+  {
+    const Index* b = groups.Vertices.data() + groups.Offsets[c];
+    const Index* e = groups.Vertices.data() + groups.Offsets[c + 1];
+    if (topo.IsIsolated(*b))
+    {
+      continue; // a component with faces has no isolated vertex
+    }
+    runs.push_back(ComponentSequence(
+      c, b, e, V, topo.VertexAreas(), averageGeodesic, featurePoint, options, scratch));
+    out.Centres.push_back(runs.back().Centre);
+    out.NumberOfCandidates += runs.back().NumCandidates;
+  }
+  ReportProgress(progress, 0.3);
+
+  const std::vector<Index> taken = ApplyBudget(runs, options, out);
+  ReportProgress(progress, 0.4);
   if (options.CentreRule)
   {
-    std::vector<char> isSeed(nv, 0);
-    for (Index s : out.Seeds)
-    {
-      isSeed[s] = 1;
-    }
-    bool needCurvature = false;
-    for (size_t r = 0; r < runs.size(); ++r)
-    {
-      needCurvature = needCurvature || (taken[r] > 0 && !isSeed[runs[r].Centre]);
-    }
-    // The given curvatures, else fitted here (only when the rule needs them).
-    std::vector<double> fitted;
-    const std::vector<double>* kmin = minCurvature;
-    if (needCurvature && !kmin)
-    {
-      ProgressCallback sub;
-      if (progress)
-      {
-        sub = [&progress](double x) { return progress(0.4 + 0.5 * x); };
-      }
-      fitted = ComputeCurvatures(topo, V, CurvatureOptions{}, sub).MinCurvature;
-      kmin = &fitted;
-    }
-    std::vector<double> concavity(nv, 0.0);
-    ShortestPathSearch search(nv);
-    std::vector<char> target(nv, 0);
-    std::vector<Index> centreSeeds;
-    for (size_t r = 0; r < runs.size(); ++r)
-    {
-      const ComponentRun& run = runs[r];
-      if (run.NumCandidates == 0)
-      {
-        centreSeeds.push_back(run.Centre); // vacuously separated (see Seeds.h)
-        continue;
-      }
-      if (taken[r] == 0 || isSeed[run.Centre])
-      {
-        continue;
-      }
-      const Index* b = verts.data() + off[run.Label];
-      const Index* e = verts.data() + off[run.Label + 1];
-      const double floor = run.Size > 0.0 ? options.CentreCurvatureFloor / run.Size : 0.0;
-      for (const Index* q = b; q != e; ++q)
-      {
-        concavity[*q] = std::max(0.0, -(*kmin)[*q] - floor);
-        target[*q] = isSeed[*q];
-      }
-      const double cost =
-        ConcaveCostToTargets(topo, concavity, run.Centre, target, options.CentreConcavity, search);
-      if (cost >= options.CentreConcavity)
-      {
-        centreSeeds.push_back(run.Centre);
-      }
-      ReportProgress(progress, 0.9 + 0.1 * static_cast<double>(r + 1) / runs.size());
-    }
-    for (Index v : centreSeeds)
-    {
-      out.Seeds.push_back(v);
-      out.Roles.push_back(SeedRole::Centre);
-    }
+    ApplyCentreRule(topo, V, runs, taken, groups, options, minCurvature, progress, out);
   }
   ReportProgress(progress, 1.0);
   return out;

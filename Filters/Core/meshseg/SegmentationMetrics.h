@@ -151,6 +151,9 @@ public:
   double AverageRadius() const { return this->AvgRadius; }
 
 private:
+  /// The cut discrepancy of compact labellings l1, l2 into m (CD, CDDefined).
+  void CutDiscrepancy(const std::vector<int>& l1, const std::vector<int>& l2,
+    const MetricsOptions& options, SegmentationMetrics& m) const;
   void CutVertices(const std::vector<int>& labels, std::vector<char>& isCut) const;
   void DistanceToSet(const std::vector<char>& sources, const std::vector<char>& targets,
     std::vector<double>& dist) const;
