@@ -464,9 +464,15 @@ bool WriteCharts(const std::string& outDir, const std::vector<BenchmarkResult>& 
     }
   }
   ticks.clear();
-  for (const BenchmarkResult* r : byFaces)
+  // At most about 30 face counts written under the bars, so that they stay
+  // readable with a hundred models or more.
+  const std::size_t labelEvery = (byFaces.size() + 29) / 30;
+  for (std::size_t k = 0; k < byFaces.size(); ++k)
   {
-    ticks.push_back(r->Faces >= 10000 ? std::to_string((r->Faces + 500) / 1000) + "k" : std::to_string(r->Faces));
+    const BenchmarkResult* r = byFaces[k];
+    const std::string faces =
+      r->Faces >= 10000 ? std::to_string((r->Faces + 500) / 1000) + "k" : std::to_string(r->Faces);
+    ticks.push_back(k % labelEvery == 0 ? faces : std::string());
     for (auto& stage : stages)
     {
       double v = 0.0;

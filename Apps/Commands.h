@@ -38,6 +38,10 @@ int CmdBenchmark(const Args& args);
 const std::vector<std::string>& SegmentationValuedOptions();
 const std::vector<std::string>& SegmentationFlagOptions();
 
+/// The value of vtkMeshSegMeshAlgorithm::GeodesicMethods named `name`
+/// ("exact", "heat", "dijkstra"); false with a message naming `option`.
+bool ParseGeodesicMethod(const std::string& option, const std::string& name, int& method, std::string& error);
+
 /// Applies those options to `filter`; false with a message.
 bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation* filter, std::string& error);
 

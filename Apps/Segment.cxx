@@ -58,6 +58,22 @@ const std::vector<std::string>& SegmentationFlagOptions()
   return names;
 }
 
+bool ParseGeodesicMethod(const std::string& option, const std::string& name, int& method, std::string& error)
+{
+  const std::pair<const char*, int> methods[] = { { "exact", vtkMeshSegMeshAlgorithm::EXACT },
+    { "heat", vtkMeshSegMeshAlgorithm::HEAT }, { "dijkstra", vtkMeshSegMeshAlgorithm::DIJKSTRA } };
+  for (const auto& m : methods)
+  {
+    if (name == m.first)
+    {
+      method = m.second;
+      return true;
+    }
+  }
+  error = option + " must be exact, heat or dijkstra, got '" + name + "'";
+  return false;
+}
+
 bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation* filter, std::string& error)
 {
   std::vector<long long> ints;
@@ -118,24 +134,12 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
   }
   if (opt.Has("--geodesic"))
   {
-    const std::string m = opt.Get("--geodesic");
-    if (m == "exact")
+    int method = 0;
+    if (!ParseGeodesicMethod("--geodesic", opt.Get("--geodesic"), method, error))
     {
-      filter->SetGeodesicMethodToExact();
-    }
-    else if (m == "heat")
-    {
-      filter->SetGeodesicMethodToHeat();
-    }
-    else if (m == "dijkstra")
-    {
-      filter->SetGeodesicMethodToDijkstra();
-    }
-    else
-    {
-      error = "--geodesic must be exact, heat or dijkstra, got '" + m + "'";
       return false;
     }
+    filter->SetGeodesicMethod(method);
   }
   if (opt.Has("--no-centre-rule"))
   {

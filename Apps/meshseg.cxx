@@ -184,23 +184,13 @@ int CmdGeodesic(const Args& args)
     return Fail("--source must be a comma-separated list of point ids, got '" + opt.Get("--source") + "'");
   }
   vtkNew<vtkMeshSegGeodesicDistance> filter;
-  const std::string method = opt.Get("--method", "exact");
-  if (method == "exact")
+  int method = 0;
+  std::string error;
+  if (!meshsegapp::ParseGeodesicMethod("--method", opt.Get("--method", "exact"), method, error))
   {
-    filter->SetMethodToExact();
+    return Fail(error);
   }
-  else if (method == "heat")
-  {
-    filter->SetMethodToHeat();
-  }
-  else if (method == "dijkstra")
-  {
-    filter->SetMethodToDijkstra();
-  }
-  else
-  {
-    return Fail("--method must be exact, heat or dijkstra, got '" + method + "'");
-  }
+  filter->SetMethod(method);
   if (opt.Has("--max-distance"))
   {
     char* end = nullptr;
@@ -213,7 +203,6 @@ int CmdGeodesic(const Args& args)
     filter->SetMaximumDistance(d);
   }
   filter->SetComputeNearestSource(opt.Has("--nearest-source"));
-  std::string error;
   auto mesh = meshsegapp::ReadMesh(opt.Positional[0], error);
   if (!mesh)
   {

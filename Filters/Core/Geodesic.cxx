@@ -15,6 +15,109 @@
 namespace meshseg
 {
 
+namespace
+{
+
+/// The one-ring neighbour u of v with usable(u) that minimises
+/// d(u) + |uv| (ties: the smaller u), or -1 when there is none.
+template <typename Usable>
+Index BestNeighbour(
+  const TriMeshTopology& topo, const std::vector<double>& distance, Index v, Usable&& usable)
+{
+  double best = std::numeric_limits<double>::infinity();
+  Index bestU = -1;
+  const IndexRange ring = topo.OneRing(v);
+  const IndexRange edges = topo.OneRingEdges(v);
+  for (Index i = 0; i < ring.size(); ++i)
+  {
+    const Index u = ring[i];
+    if (!usable(u))
+    {
+      continue;
+    }
+    const double c = distance[u] + topo.EdgeLength(edges[i]);
+    if (c < best)
+    {
+      best = c;
+      bestU = u;
+    }
+  }
+  return bestU;
+}
+
+/// The nearest source of each vertex from a heat distance field, by label
+/// propagation in increasing distance order (see Geodesic.h); -1 where the
+/// distance is infinite.
+std::vector<Index> NearestSourceLabels(const TriMeshTopology& topo,
+  const std::vector<Index>& sources, const std::vector<double>& distance)
+{
+  const Index nv = topo.NumVertices();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<Index> label(nv, -1);
+  for (size_t i = 0; i < sources.size(); ++i)
+  {
+    if (label[sources[i]] < 0)
+    {
+      label[sources[i]] = static_cast<Index>(i);
+    }
+  }
+  std::vector<Index> order;
+  order.reserve(nv);
+  for (Index v = 0; v < nv; ++v)
+  {
+    if (distance[v] < inf)
+    {
+      order.push_back(v);
+    }
+  }
+  std::sort(order.begin(), order.end(), [&distance](Index a, Index b) {
+    return distance[a] < distance[b] || (distance[a] == distance[b] && a < b);
+  });
+  std::vector<char> visited(nv, 0);
+  for (Index v : order)
+  {
+    visited[v] = 1;
+    if (label[v] >= 0)
+    {
+      continue; // a source
+    }
+    const Index u =
+      BestNeighbour(topo, distance, v, [&](Index w) { return visited[w] && label[w] >= 0; });
+    label[v] = u >= 0 ? label[u] : -2; // -2: decided below
+  }
+  // Vertices with no visited labelled neighbour (the heat distance is not
+  // exactly monotone along edges): grow labels into them from labelled
+  // neighbours, one ring per pass (such vertices are rare and local).
+  bool changed = true;
+  while (changed)
+  {
+    changed = false;
+    for (Index v : order)
+    {
+      if (label[v] != -2)
+      {
+        continue;
+      }
+      const Index u = BestNeighbour(topo, distance, v, [&](Index w) { return label[w] >= 0; });
+      if (u >= 0)
+      {
+        label[v] = label[u];
+        changed = true;
+      }
+    }
+  }
+  for (Index v = 0; v < nv; ++v)
+  {
+    if (!(distance[v] < inf))
+    {
+      label[v] = -1;
+    }
+  }
+  return label;
+}
+
+} // namespace
+
 GeodesicSolver::GeodesicSolver(
   const Points& points, const Triangles& F, GeodesicMethod method, int threads)
   : Kind(method)
@@ -96,101 +199,7 @@ void GeodesicSolver::Compute(const std::vector<Index>& sources, std::vector<doub
   }
   if (nearestSource)
   {
-    // Label propagation in increasing distance order (see Geodesic.h).
-    std::vector<Index> label(nv, -1);
-    for (size_t i = 0; i < sources.size(); ++i)
-    {
-      if (label[sources[i]] < 0)
-      {
-        label[sources[i]] = static_cast<Index>(i);
-      }
-    }
-    std::vector<Index> order;
-    order.reserve(nv);
-    for (Index v = 0; v < nv; ++v)
-    {
-      if (distance[v] < inf)
-      {
-        order.push_back(v);
-      }
-    }
-    std::sort(order.begin(), order.end(), [&distance](Index a, Index b) {
-      return distance[a] < distance[b] || (distance[a] == distance[b] && a < b);
-    });
-    std::vector<char> visited(nv, 0);
-    for (Index v : order)
-    {
-      visited[v] = 1;
-      if (label[v] >= 0)
-      {
-        continue; // a source
-      }
-      double best = inf;
-      Index bestU = -1;
-      const IndexRange ring = Topo->OneRing(v);
-      const IndexRange edges = Topo->OneRingEdges(v);
-      for (Index i = 0; i < ring.size(); ++i)
-      {
-        const Index u = ring[i];
-        if (!visited[u] || label[u] < 0)
-        {
-          continue;
-        }
-        const double c = distance[u] + Topo->EdgeLength(edges[i]);
-        if (c < best)
-        {
-          best = c;
-          bestU = u;
-        }
-      }
-      label[v] = bestU >= 0 ? label[bestU] : -2; // -2: decided below
-    }
-    // Vertices with no visited labelled neighbour (the heat distance is not
-    // exactly monotone along edges): grow labels into them from labelled
-    // neighbours, one ring per pass (such vertices are rare and local).
-    bool changed = true;
-    while (changed)
-    {
-      changed = false;
-      for (Index v : order)
-      {
-        if (label[v] != -2)
-        {
-          continue;
-        }
-        double best = inf;
-        Index bestU = -1;
-        const IndexRange ring = Topo->OneRing(v);
-        const IndexRange edges = Topo->OneRingEdges(v);
-        for (Index i = 0; i < ring.size(); ++i)
-        {
-          const Index u = ring[i];
-          if (label[u] < 0)
-          {
-            continue;
-          }
-          const double c = distance[u] + Topo->EdgeLength(edges[i]);
-          if (c < best)
-          {
-            best = c;
-            bestU = u;
-          }
-        }
-        if (bestU >= 0)
-        {
-          label[v] = label[bestU];
-          changed = true;
-        }
-      }
-    }
-    for (Index v = 0; v < nv; ++v)
-    {
-      if (!(distance[v] < inf))
-      {
-        label[v] = -1;
-      }
-    }
-    *nearestSource = std::move(label);
+    *nearestSource = NearestSourceLabels(*Topo, sources, distance);
   }
   ReportProgress(progress, 1.0);
 }
