@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# Regenerates Benchmarks/results/, the table and pictures of the README's
-# section on the Princeton Segmentation Benchmark subset:
+# Regenerates Benchmarks/results/ and the tables of Documentation/Benchmark.md
+# (Benchmarks/write-report.py), the benchmark report:
 #   auto/      meshseg benchmark with its defaults (summary.md, models.csv,
 #              ri_by_category.png, seconds_by_faces.png, segmentations.png)
 #   by-model/  the same with --seed-limit by-model (summary.md, models.csv,
@@ -33,3 +33,4 @@ cp "$scratch"/auto/{summary.md,models.csv,ri_by_category.png,seconds_by_faces.pn
 cp "$scratch"/by-model/{summary.md,models.csv,ri_by_category.png} "$out/by-model/"
 cp "$scratch"/paper/{summary.md,models.csv} "$out/paper/"
 echo "update-results.sh: wrote $out" >&2
+python3 Benchmarks/write-report.py "$out" Documentation/Benchmark.md

@@ -1,4 +1,4 @@
-"""The README's ParaView steps, scripted in the ParaView GUI (for its picture).
+"""The ParaView guide's steps (Documentation/ParaView.md), scripted in the ParaView GUI (for its picture).
 
 Run inside the GUI from the repository's root, leaving it open:
     MESHSEG_PLUGIN=build/lib/paraview-plugins/MeshSeg/MeshSeg.so \

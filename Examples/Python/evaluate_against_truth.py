@@ -94,7 +94,7 @@ with open(os.path.join(out, "animal_scores.json"), "w") as f:
     json.dump(results, f, indent=1)
 
 # Sanity: the truth scores 0 against itself, and a seed on every part does
-# better than the automatic seeds, which miss the body (see the README).
+# better than the automatic seeds, which miss the body (see the README, Status).
 assert all(abs(v) < 1e-12 for k, v in results["truth itself"].items() if k != "segments")
 assert results["one picked seed per part"]["RI"] < results["automatic seeds"]["RI"]
 print("wrote", truth_file, "and", os.path.join(out, "animal_scores.json"))

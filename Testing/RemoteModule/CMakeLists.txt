@@ -2,7 +2,7 @@
 # Checks that the root vtk.module is a valid module the way a VTK source tree
 # uses a Remote module: scan the root vtk.module, build it with
 # vtk_module_build (which adds the repository root as the module folder).
-# Run by hand (see README, "Layout"):
+# Run by hand (see Documentation/Development.md, "Build arrangement"):
 #   cmake -S Testing/RemoteModule -B /tmp/meshseg-remote -G Ninja \
 #     -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk && cmake --build /tmp/meshseg-remote
 cmake_minimum_required(VERSION 3.16)
