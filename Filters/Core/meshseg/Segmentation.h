@@ -144,7 +144,8 @@ enum class FaceLabelRule
  * additions (0.284). The figures depend on the seeds: with an earlier seed
  * default (20 seeds, RadiusFactor 0.15) the default set scored 0.177 and the
  * same choices were the best ones. Caveat: the defaults were tuned on the
- * very 38 meshes they are scored on.
+ * very 38 meshes they are scored on. The same comparison on all 114 models
+ * of the data folder (default set 0.194) is in Documentation/PaperMapping.md.
  */
 struct SegmentationOptions
 {
