@@ -78,8 +78,10 @@ protected:
     vtkPolyData* secondOutput) override;
   const char* GetActionDescription() const override;
 
-  int NumberOfRings;
-  bool FitLinearTerms;
+  // Zero until the constructor sets the core's defaults (the setters it
+  // calls compare with the current value).
+  int NumberOfRings = 0;
+  bool FitLinearTerms = false;
   bool ComputePrincipalDirections = false;
 
 private:

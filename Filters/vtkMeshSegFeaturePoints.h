@@ -92,10 +92,12 @@ protected:
     vtkPolyData* secondOutput) override;
   const char* GetActionDescription() const override;
 
-  int Mode;
-  int NumberOfSamples;
-  int GeodesicMethod;
-  int NumberOfThreads;
+  // Zero until the constructor sets the core's defaults (the setters it
+  // calls compare with the current value).
+  int Mode = 0;
+  int NumberOfSamples = 0;
+  int GeodesicMethod = 0;
+  int NumberOfThreads = 0;
 
 private:
   vtkMeshSegFeaturePoints(const vtkMeshSegFeaturePoints&) = delete;

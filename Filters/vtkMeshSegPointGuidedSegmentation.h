@@ -152,29 +152,31 @@ protected:
     vtkPolyData* secondOutput) override;
   const char* GetActionDescription() const override;
 
-  int NumberOfRings;
-  bool FitLinearTerms;
-  int FeaturePointMode;
-  int NumberOfSamples;
-  int NumberOfThreads;
-  int GeodesicMethod;
-  int MaximumNumberOfSeeds;
-  double Radius;
-  double RadiusFactor;
-  bool CentreRule;
+  // Zero until the constructor sets the core's defaults (the setters it
+  // calls compare with the current value).
+  int NumberOfRings = 0;
+  bool FitLinearTerms = false;
+  int FeaturePointMode = 0;
+  int NumberOfSamples = 0;
+  int NumberOfThreads = 0;
+  int GeodesicMethod = 0;
+  int MaximumNumberOfSeeds = 0;
+  double Radius = 0.0;
+  double RadiusFactor = 0.0;
+  bool CentreRule = false;
   std::vector<vtkIdType> SeedIds;
-  int PathMode;
-  int LengthTerm;
-  int ConvexityTest;
-  double ConvexLengthWeight;
-  double ConvexAngleWeight;
-  double ConcaveLengthWeight;
-  double ConcaveAngleWeight;
-  double CurvatureWeight;
-  double MinimumSegmentAreaFraction;
-  double ConcaveCreaseFactor;
-  double MergeConcavityThreshold;
-  double MergeNeckRatio;
+  int PathMode = 0;
+  int LengthTerm = 0;
+  int ConvexityTest = 0;
+  double ConvexLengthWeight = 0.0;
+  double ConvexAngleWeight = 0.0;
+  double ConcaveLengthWeight = 0.0;
+  double ConcaveAngleWeight = 0.0;
+  double CurvatureWeight = 0.0;
+  double MinimumSegmentAreaFraction = 0.0;
+  double ConcaveCreaseFactor = 0.0;
+  double MergeConcavityThreshold = 0.0;
+  double MergeNeckRatio = 0.0;
 
 private:
   vtkMeshSegPointGuidedSegmentation(const vtkMeshSegPointGuidedSegmentation&) = delete;

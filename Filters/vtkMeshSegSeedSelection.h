@@ -137,13 +137,15 @@ protected:
     vtkPolyData* secondOutput) override;
   const char* GetActionDescription() const override;
 
-  int MaximumNumberOfSeeds;
-  double Radius;
-  double RadiusFactor;
-  bool CentreRule;
-  int FeaturePointMode;
-  int NumberOfSamples;
-  int GeodesicMethod;
+  // Zero until the constructor sets the core's defaults (the setters it
+  // calls compare with the current value).
+  int MaximumNumberOfSeeds = 0;
+  double Radius = 0.0;
+  double RadiusFactor = 0.0;
+  bool CentreRule = false;
+  int FeaturePointMode = 0;
+  int NumberOfSamples = 0;
+  int GeodesicMethod = 0;
   std::vector<vtkIdType> SeedIds;
 
 private:

@@ -143,18 +143,20 @@ protected:
     vtkPolyData* secondOutput) override;
   const char* GetActionDescription() const override;
 
-  int PathMode;
-  int LengthTerm;
-  int ConvexityTest;
-  double ConvexLengthWeight;
-  double ConvexAngleWeight;
-  double ConcaveLengthWeight;
-  double ConcaveAngleWeight;
-  double CurvatureWeight;
-  double MinimumSegmentAreaFraction;
-  double ConcaveCreaseFactor;
-  double MergeConcavityThreshold;
-  double MergeNeckRatio;
+  // Zero until the constructor sets the core's defaults (the setters it
+  // calls compare with the current value).
+  int PathMode = 0;
+  int LengthTerm = 0;
+  int ConvexityTest = 0;
+  double ConvexLengthWeight = 0.0;
+  double ConvexAngleWeight = 0.0;
+  double ConcaveLengthWeight = 0.0;
+  double ConcaveAngleWeight = 0.0;
+  double CurvatureWeight = 0.0;
+  double MinimumSegmentAreaFraction = 0.0;
+  double ConcaveCreaseFactor = 0.0;
+  double MergeConcavityThreshold = 0.0;
+  double MergeNeckRatio = 0.0;
 
 private:
   vtkMeshSegSegmentation(const vtkMeshSegSegmentation&) = delete;
