@@ -8,6 +8,7 @@ endif ()
 
 set(meshseg_core_sources
   Clean.cxx
+  ConnectedSegments.cxx
   Curvature.cxx
   DijkstraGeodesic.cxx
   EdgeCost.cxx
@@ -20,7 +21,8 @@ set(meshseg_core_sources
   LongEdgeRefinement.cxx
   Pipeline.cxx
   RegionGraph.cxx
-  RegionMerging.cxx
+  SampleSeeds.cxx
+  SegmentHierarchy.cxx
   SegmentAssignment.cxx
   Seeds.cxx
   Segmentation.cxx

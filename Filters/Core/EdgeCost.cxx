@@ -47,7 +47,6 @@ EdgeCosts ComputeEdgeCosts(const TriMeshTopology& topo, const Points& V,
 
   EdgeCosts out;
   out.Cost.resize(static_cast<size_t>(ne));
-  out.ConcaveTurn.resize(static_cast<size_t>(ne));
   for (Index e = 0; e < ne; ++e)
   {
     const Index p = topo.EdgeVertices(e)[0], q = topo.EdgeVertices(e)[1];
@@ -62,7 +61,6 @@ EdgeCosts ComputeEdgeCosts(const TriMeshTopology& topo, const Points& V,
     // across it, which is flat for edges crossing a crease transversally, so
     // it would not see the creases a path runs across).
     const bool bendConvex = (nq - np).dot(pq) >= 0.0;
-    out.ConcaveTurn[e] = bendConvex ? 0.0 : theta;
     const bool convex = options.Convexity == ConvexityTest::DihedralAngle
       ? bendConvex
       : vertexConvex[p] && vertexConvex[q];

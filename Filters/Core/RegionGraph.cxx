@@ -79,17 +79,18 @@ void RegionGraph::Build(std::vector<RegionBoundary>& boundaries)
   for (size_t i = 0; i < boundaries.size();)
   {
     size_t j = i;
-    double length = 0.0, concavity = 0.0;
+    double length = 0.0, concavity = 0.0, bend = 0.0;
     while (j < boundaries.size() && boundaries[j].A == boundaries[i].A &&
       boundaries[j].B == boundaries[i].B)
     {
       length += boundaries[j].Length;
       concavity += boundaries[j].Concavity;
+      bend += boundaries[j].Bend;
       ++j;
     }
     const Index a = boundaries[i].A, b = boundaries[i].B;
-    this->Links[a].push_back({ b, length, concavity });
-    this->Links[b].push_back({ a, length, concavity });
+    this->Links[a].push_back({ b, length, concavity, bend });
+    this->Links[b].push_back({ a, length, concavity, bend });
     i = j;
   }
 }
@@ -154,6 +155,7 @@ void RegionGraph::Merge(Index from, Index into)
     {
       toInto->Length += l.Length;
       toInto->Concavity += l.Concavity;
+      toInto->Bend += l.Bend;
       nl.erase(nl.begin() + static_cast<std::ptrdiff_t>(fromPos));
     }
     else
@@ -167,6 +169,7 @@ void RegionGraph::Merge(Index from, Index into)
       {
         il.Length += l.Length;
         il.Concavity += l.Concavity;
+        il.Bend += l.Bend;
         found = true;
         break;
       }

@@ -4,6 +4,7 @@
 #include "meshseg/Seeds.h"
 
 #include "meshseg/Curvature.h"
+#include "meshseg/SampleSeeds.h"
 #include "meshseg/ShortestPaths.h"
 
 #include <algorithm>
@@ -57,6 +58,11 @@ void ValidateOptions(const SeedOptions& o)
   {
     throw Error("SelectSeeds: CentreCurvatureFloor must be finite and >= 0 (got " +
       std::to_string(o.CentreCurvatureFloor) + ")");
+  }
+  if (o.NumberOfSampleSeeds < 0)
+  {
+    throw Error("SelectSeeds: NumberOfSampleSeeds must be >= 0 (got " +
+      std::to_string(o.NumberOfSampleSeeds) + ")");
   }
 }
 
@@ -429,7 +435,7 @@ void ApplyCentreRule(const TriMeshTopology& topo, const Points& V,
     {
       centreSeeds.push_back(run.Centre);
     }
-    ReportProgress(progress, 0.9 + 0.1 * static_cast<double>(r + 1) / runs.size());
+    ReportProgress(progress, 0.9 + 0.05 * static_cast<double>(r + 1) / runs.size());
   }
   for (Index v : centreSeeds)
   {
@@ -527,8 +533,24 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
   {
     ApplyCentreRule(topo, V, runs, taken, groups, options, minCurvature, progress, out);
   }
+  if (options.NumberOfSampleSeeds > 0)
+  {
+    ProgressCallback sub;
+    if (progress)
+    {
+      sub = [&progress](double x) { return progress(0.95 + 0.05 * x); };
+    }
+    AddSampleSeeds(topo, V, options.NumberOfSampleSeeds, out, sub);
+  }
   ReportProgress(progress, 1.0);
   return out;
+}
+
+SeedOptions SeedOptions::PaperLiteral()
+{
+  SeedOptions o;
+  o.NumberOfSampleSeeds = 0;
+  return o;
 }
 
 } // namespace meshseg

@@ -3,7 +3,8 @@
 
 #include "meshseg/EdgeCost.h"
 #include "meshseg/FaceLabels.h"
-#include "meshseg/RegionMerging.h"
+#include "meshseg/ConnectedSegments.h"
+#include "meshseg/SegmentHierarchy.h"
 #include "meshseg/SegmentAssignment.h"
 
 #include <cmath>
@@ -94,6 +95,11 @@ void CheckInput(const TriMeshTopology& topo, const Points& V, const CurvatureRes
   CheckWeight(options.ConcaveCreaseFactor, "ConcaveCreaseFactor");
   CheckWeight(options.MergeNeckRatio, "MergeNeckRatio");
   CheckWeight(options.MergeConcavityThreshold, "MergeConcavityThreshold");
+  if (options.NumberOfSegments < 0)
+  {
+    throw Error("SegmentMesh: NumberOfSegments must be >= 0 (got " +
+      std::to_string(options.NumberOfSegments) + ")");
+  }
   if (!(options.MinimumSegmentAreaFraction >= 0.0 && options.MinimumSegmentAreaFraction < 1.0))
   {
     throw Error("SegmentMesh: MinimumSegmentAreaFraction must be in [0, 1) (got " +
@@ -122,23 +128,43 @@ SegmentationResult SegmentMesh(const TriMeshTopology& topo, const Points& V,
   const EdgeCosts edges = ComputeEdgeCosts(topo, V, curvature, options);
   SeedAssignment assignment = AssignToSeeds(topo, edges.Cost, seeds, options.Path, progress);
   ReportProgress(progress, 0.85);
-  // Steps 2-4: connected segments, small ones merged, non-concave merged.
-  const VertexSegments segments = MergeRegions(topo, assignment, edges.ConcaveTurn, seeds, options);
+  // Step 2 and the face labels of step 5: the fine, connected segments.
+  const SegmentLabels fine =
+    LabelFaces(topo, ConnectSegments(topo, assignment, seeds), assignment.Cost);
   ReportProgress(progress, 0.9);
-  // Step 5: face labels.
-  SegmentLabels labels = LabelFaces(topo, segments, assignment.Cost);
-
+  // Steps 3-4 as a merge order, cut automatically or at the requested count.
   SegmentationResult result;
+  result.Merges = BuildMergeOrder(topo, V, fine, options, result.AutomaticMerges);
+  result.Cost = std::move(assignment.Cost);
+  result.Fine = fine;
+  for (Index i : fine.SeedIndex)
+  {
+    result.FineSegmentSeed.push_back(i >= 0 ? seeds[i] : -1);
+  }
+  CutSegmentation(result, seeds, options.NumberOfSegments);
+  ReportProgress(progress, 1.0);
+  return result;
+}
+
+void CutSegmentation(SegmentationResult& result, const std::vector<Index>& seeds, int numberOfSegments)
+{
+  if (numberOfSegments < 0)
+  {
+    throw Error("CutSegmentation: the number of segments must be >= 0 (got " +
+      std::to_string(numberOfSegments) + ")");
+  }
+  result.MergesUsed = numberOfSegments > 0
+    ? MergesForSegments(static_cast<Index>(result.Fine.SeedIndex.size()), result.Merges, numberOfSegments)
+    : result.AutomaticMerges;
+  SegmentLabels labels = CutMergeOrder(result.Fine, result.Merges, result.MergesUsed);
   result.VertexLabels = std::move(labels.VertexLabels);
   result.FaceLabels = std::move(labels.FaceLabels);
-  result.Cost = std::move(assignment.Cost);
   result.NumberOfSegments = static_cast<Index>(labels.SeedIndex.size());
+  result.SegmentSeed.clear();
   for (Index i : labels.SeedIndex)
   {
     result.SegmentSeed.push_back(i >= 0 ? seeds[i] : -1);
   }
-  ReportProgress(progress, 1.0);
-  return result;
 }
 
 } // namespace meshseg

@@ -462,11 +462,18 @@ inline double MeshArea(const Mesh& m)
  */
 inline bool LoadOFF(const std::string& path, Mesh& out)
 {
-  std::ifstream in(path);
-  if (!in)
+  std::ifstream file(path);
+  if (!file)
   {
     return false;
   }
+  // Comments run from '#' to the end of the line.
+  std::string text, line;
+  while (std::getline(file, line))
+  {
+    text += line.substr(0, line.find('#')) + "\n";
+  }
+  std::istringstream in(text);
   std::string tok;
   if (!(in >> tok))
   {
@@ -544,6 +551,16 @@ inline std::string SharedDataDir()
   return std::string(MESHSEG_SOURCE_DIR) + "/../shared";
 #else
   return "../shared";
+#endif
+}
+
+/// A file of the repository's Data/ folder (the toy animal, the cup).
+inline std::string RepositoryDataFile(const std::string& name)
+{
+#ifdef MESHSEG_SOURCE_DIR
+  return std::string(MESHSEG_SOURCE_DIR) + "/Data/" + name;
+#else
+  return "Data/" + name;
 #endif
 }
 

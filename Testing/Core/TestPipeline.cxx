@@ -85,10 +85,10 @@ Shape Starfish()
 
 /// Two spheres (radius 0.8) joined by a bar (capsule radius 0.3), meshed
 /// with grid cell h.
-Shape Dumbbell(double h = 0.05)
+Shape Dumbbell(double h = 0.05, double leftRadius = 0.8)
 {
   std::vector<Sdf> parts;
-  parts.push_back([](const Eigen::Vector3d& p) { return (p - Eigen::Vector3d(-1.5, 0, 0)).norm() - 0.8; });
+  parts.push_back([leftRadius](const Eigen::Vector3d& p) { return (p - Eigen::Vector3d(-1.5, 0, 0)).norm() - leftRadius; });
   parts.push_back([](const Eigen::Vector3d& p) { return (p - Eigen::Vector3d(1.5, 0, 0)).norm() - 0.8; });
   parts.push_back([](const Eigen::Vector3d& p) {
     return CapsuleSdf(p, Eigen::Vector3d(-1.0, 0, 0), Eigen::Vector3d(1.0, 0, 0), 0.3);
@@ -302,7 +302,9 @@ TEST(Pipeline, SoupSegmentsLikeTheWeldedMesh)
 {
   // Cleaned first (as the filters do by default), a triangle soup becomes
   // the mesh it was made from, with its vertices numbered in another order.
-  const Shape s = Dumbbell(0.1);
+  // Not a symmetric dumbbell: there, seeds tie by symmetry, and which of two
+  // mirror-image vertices wins a tie depends on the numbering.
+  const Shape s = Dumbbell(0.1, 0.75);
   const Mesh soup = Soup(s.M);
   const CleanMeshResult clean = CleanMesh(soup.V, soup.F);
   ASSERT_EQ(clean.V.rows(), s.M.V.rows());

@@ -20,7 +20,10 @@ using namespace meshseg::testing;
 namespace
 {
 
-
+// These tests check the paper's seed rules: the sample seeds that the
+// defaults add after them (SeedOptions::NumberOfSampleSeeds) are tested in
+// TestSampleSeeds.cxx.
+const SeedOptions Paper = SeedOptions::PaperLiteral();
 
 struct Pipeline
 {
@@ -28,7 +31,7 @@ struct Pipeline
   SeedResult S;
 };
 
-Pipeline RunPipeline(const Mesh& m, const SeedOptions& so = {})
+Pipeline RunPipeline(const Mesh& m, const SeedOptions& so = Paper)
 {
   Pipeline p;
   p.FP = ComputeFeaturePoints(m.V, m.F);
@@ -86,7 +89,7 @@ TEST(Seeds, OnePerArmPlusBody)
     }
     // Without the centre rule, the body keeps a seed only if it has a lucky
     // point of its own.
-    SeedOptions noRule;
+    SeedOptions noRule = Paper;
     noRule.CentreRule = false;
     const TriMeshTopology topo(s.M.V, s.M.F);
     const SeedResult q = SelectSeeds(topo, s.M.V, p.FP.AverageGeodesicDistance, p.FP.FeaturePoint, noRule);
@@ -142,7 +145,7 @@ TEST(Seeds, ConvexShapes)
     for (size_t j = 0; j < i; ++j)
     {
       EXPECT_GE((sphere.V.row(sp.S.Seeds[i]) - sphere.V.row(sp.S.Seeds[j])).norm(),
-        SeedOptions{}.RadiusFactor * 2.0 * 0.999);
+        Paper.RadiusFactor * 2.0 * 0.999);
     }
   }
 }
@@ -230,7 +233,7 @@ TEST(Seeds, SelectionBruteForce)
       A[v] = Uniform01(rng);
       f[v] = Uniform01(rng) < 0.1 ? 1 : 0;
     }
-    SeedOptions o;
+    SeedOptions o = Paper;
     o.CentreRule = false;
     o.Radius = 0.1 + 0.5 * Uniform01(rng);
     o.MaximumNumberOfSeeds = 1 + static_cast<int>(rng() % 15);
@@ -299,7 +302,7 @@ TEST(Seeds, Components)
   Mesh m = Concatenate(a.M, b.M);
   m.V.bottomRows(b.M.V.rows()).rowwise() += Eigen::RowVector3d(10, 0, 0);
   const Index na = static_cast<Index>(a.M.V.rows());
-  SeedOptions big; // 11 arms in all: more than the default budget
+  SeedOptions big = Paper; // 11 arms in all: more than the default budget
   big.MaximumNumberOfSeeds = 20;
   const Pipeline p = RunPipeline(m, big);
   ASSERT_EQ(p.S.Centres.size(), 2u);
@@ -314,7 +317,7 @@ TEST(Seeds, Components)
   EXPECT_EQ(inB, 7);
   // Budget 4: both basic points (the larger component first), then the two
   // best lucky points over both components; centres come on top.
-  SeedOptions o;
+  SeedOptions o = Paper;
   o.MaximumNumberOfSeeds = 4;
   const TriMeshTopology topo(m.V, m.F);
   const SeedResult r = SelectSeeds(topo, m.V, p.FP.AverageGeodesicDistance, p.FP.FeaturePoint, o);
@@ -339,9 +342,9 @@ TEST(Seeds, Components)
   // A component without candidates gets its centre (rule on) or nothing.
   std::vector<unsigned char> f = p.FP.FeaturePoint;
   std::fill(f.begin(), f.begin() + na, 0);
-  const SeedResult nc = SelectSeeds(topo, m.V, p.FP.AverageGeodesicDistance, f);
+  const SeedResult nc = SelectSeeds(topo, m.V, p.FP.AverageGeodesicDistance, f, Paper);
   EXPECT_EQ(std::count(nc.Seeds.begin(), nc.Seeds.end(), p.S.Centres[0]), 1);
-  SeedOptions off;
+  SeedOptions off = Paper;
   off.CentreRule = false;
   const SeedResult nc2 = SelectSeeds(topo, m.V, p.FP.AverageGeodesicDistance, f, off);
   for (Index v : nc2.Seeds)
@@ -407,7 +410,7 @@ TEST(Seeds, BadInputThrows)
   std::vector<unsigned char> f(nv, 0);
   f[3] = 1;
   auto expectThrow = [&](const SeedOptions& o) { EXPECT_THROW(SelectSeeds(topo, m.V, A, f, o), Error); };
-  SeedOptions o;
+  SeedOptions o = Paper;
   o.Radius = -1.0;
   expectThrow(o);
   o = {};
@@ -473,5 +476,5 @@ TEST(Seeds, PSBMesh)
   }
   const Pipeline p = RunPipeline(m);
   EXPECT_GE(p.S.Seeds.size(), 2u);
-  EXPECT_LE(p.S.Seeds.size(), static_cast<size_t>(SeedOptions{}.MaximumNumberOfSeeds) + 1);
+  EXPECT_LE(p.S.Seeds.size(), static_cast<size_t>(Paper.MaximumNumberOfSeeds) + 1);
 }

@@ -26,10 +26,6 @@ struct EdgeCosts
 {
   /// The cost of eq. 10 for the edge (>= 0).
   std::vector<double> Cost;
-  /// The concave bend along the edge in radians: the angle between the
-  /// vertex normals when they converge ((n_q - n_p).(q - p) < 0), else 0. The
-  /// region merging measures the concavity of a boundary with it.
-  std::vector<double> ConcaveTurn;
 };
 
 /**

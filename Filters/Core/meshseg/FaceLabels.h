@@ -8,7 +8,8 @@
 #ifndef meshseg_FaceLabels_h
 #define meshseg_FaceLabels_h
 
-#include "meshseg/RegionMerging.h"
+#include "meshseg/ConnectedSegments.h"
+#include "meshseg/SegmentLabels.h"
 #include "meshseg/Topology.h"
 #include "meshseg/Types.h"
 
@@ -16,15 +17,6 @@
 
 namespace meshseg
 {
-
-/// The labels SegmentMesh returns.
-struct SegmentLabels
-{
-  std::vector<Index> VertexLabels; ///< #V, 0..k-1
-  std::vector<Index> FaceLabels;   ///< #F, 0..k-1
-  /// Per segment, the index in the seed list of its seed (-1: seedless).
-  std::vector<Index> SeedIndex;
-};
 
 /**
  * A face takes the label shared by at least two of its vertices; when all
@@ -36,7 +28,7 @@ struct SegmentLabels
  * smaller label); labels that vanished are removed, the others keep their
  * order.
  * @param topo      the mesh topology.
- * @param segments  MergeRegions' result.
+ * @param segments  ConnectSegments' result.
  * @param cost      #V assignment costs (SeedAssignment::Cost).
  */
 SegmentLabels LabelFaces(const TriMeshTopology& topo, const VertexSegments& segments,

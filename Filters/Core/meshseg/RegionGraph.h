@@ -42,7 +42,8 @@ struct RegionBoundary
   Index A;
   Index B;
   double Length;
-  double Concavity; ///< length times the concave turn (EdgeCosts::ConcaveTurn)
+  double Concavity; ///< length times the concave bend (SegmentHierarchy.cxx)
+  double Bend = 0.0; ///< length times the bend, concave or convex
 };
 
 /**
@@ -61,6 +62,7 @@ public:
     Index To;
     double Length;
     double Concavity; ///< sum over boundary edges of length * concave turn
+    double Bend;      ///< sum over boundary edges of length * bend, either way
   };
 
   explicit RegionGraph(Index n);

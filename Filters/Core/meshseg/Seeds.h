@@ -103,7 +103,8 @@ enum class SeedRole : int
   Centre = 0, ///< v_c added by the centre rule
   Basic = 1,  ///< basic point v_b (eq. 4)
   Lucky = 2,  ///< lucky point (eq. 5)
-  User = 3    ///< given by the user (not produced by SelectSeeds)
+  User = 3,   ///< given by the user (not produced by SelectSeeds)
+  Sample = 4  ///< a farthest-point sample (SeedOptions::NumberOfSampleSeeds)
 };
 
 /// Options of SelectSeeds (defaults documented per field).
@@ -132,13 +133,25 @@ struct SeedOptions
   /// (finite, >= 0). Default 2 (radius of curvature > D_c / 2 is ignored);
   /// 0 .. 5 give nearly the same PSB seed counts.
   double CentreCurvatureFloor = 2.0;
+  /**
+   * Beyond the paper: farthest-point samples added after the other seeds
+   * (SampleSeeds.h), shared among the components by area, so that the
+   * segmentation starts from an over-segmentation that its merging reduces
+   * (SegmentationOptions::MergeConcavityThreshold, MergeNeckRatio). Must be
+   * >= 0; 0: the paper's seeds only. Default 32 (see SampleSeeds.h and
+   * Documentation/PaperMapping.md for the measurements).
+   */
+  int NumberOfSampleSeeds = 32;
+
+  /// The paper's seeds only (NumberOfSampleSeeds 0), else the defaults.
+  static SeedOptions PaperLiteral();
 };
 
 /// Output of SelectSeeds.
 struct SeedResult
 {
   /// Seed vertex ids in selection order: basic points, lucky points (both in
-  /// global greedy order), then centres (in component order).
+  /// global greedy order), centres (in component order), then samples.
   std::vector<Index> Seeds;
   /// Parallel to Seeds.
   std::vector<SeedRole> Roles;

@@ -84,6 +84,7 @@
 #define meshseg_Segmentation_h
 
 #include "meshseg/Curvature.h"
+#include "meshseg/SegmentLabels.h"
 #include "meshseg/Topology.h"
 #include "meshseg/Types.h"
 
@@ -178,10 +179,11 @@ struct SegmentationOptions
   /// 0.214). Default 0.01.
   double CurvatureWeight = 0.01;
   /// Segments whose area is below this fraction of their connected
-  /// component's area are merged into a neighbour (clustering step 3); 0
-  /// disables the step. Must be in [0, 1). Default 0.01 (0: 0.178; with
-  /// the earlier seeds 0: 0.191).
-  double MinimumSegmentAreaFraction = 0.01;
+  /// component's area are merged into a neighbour (clustering step 3), first
+  /// of all merges; 0 disables the step. Must be in [0, 1). Default 0.005
+  /// (no crumbs; 0 and 0.01 measure within 0.005 of it, see
+  /// Documentation/PaperMapping.md).
+  double MinimumSegmentAreaFraction = 0.005;
 
   /// @name Beyond the paper (documented, switchable)
   /// @{
@@ -195,39 +197,59 @@ struct SegmentationOptions
    */
   double ConcaveCreaseFactor = 0.0;
   /**
-   * Merge neighbouring segments whose shared boundary is not concave. The
-   * concavity of a boundary is the length-weighted mean, over the mesh edges
-   * that join the two segments, of the concave bend of the edge (the angle
-   * between its vertex normals when (n_q - n_p).(q - p) < 0, else 0;
-   * radians). Repeatedly, the pair with the smallest concavity below this
-   * threshold is merged (the larger segment keeps its seed), subject to
-   * MergeNeckRatio. 0 disables it (paper). Default 0.05 (the seeds
-   * over-segment cups, tables and mechanical parts along smooth or convex
-   * boundaries; without merging the default set scores 0.229; thresholds
-   * 0.03 / 0.08 score 0.185 / 0.174).
+   * Merge neighbouring segments whose shared boundary is not concave (the
+   * automatic cut of the merge order, SegmentHierarchy.h). The concavity of
+   * a boundary is the length-weighted mean, over the mesh edges between the
+   * two segments' faces, of the concave bend across the edge: the angle
+   * between the area-weighted normals of either segment's faces around the
+   * edge, when the two sides fold towards each other, else 0 (radians).
+   * Repeatedly, the pair with the smallest concavity is merged (the larger
+   * segment keeps its seed) until the smallest reaches this threshold;
+   * pairs joined by a neck (MergeNeckRatio) merge last. 0 disables it
+   * (paper). Default 0.08, measured with the sample seeds of
+   * SeedOptions::NumberOfSampleSeeds (see Documentation/PaperMapping.md).
    */
-  double MergeConcavityThreshold = 0.05;
+  double MergeConcavityThreshold = 0.08;
   /**
-   * Neck guard of the merging above: a pair is not merged when its boundary
-   * length is below MergeNeckRatio * sqrt(area of the smaller segment), i.e.
-   * a part attached through a short boundary (an arm, a fin, a leg) stays a
-   * part even when its junction is hardly concave. The boundary length is
-   * the one of the clustering (the summed lengths of the mesh edges joining
-   * the two segments), about 2 - 3 times the geometric length of the cut on
-   * usual triangulations; a hemisphere (cut 2 pi r, area 2 pi r^2) is thus
-   * at a ratio of about 5 - 7. 0 disables the guard.
-   * Default 4 (3: 0.189, 3.5: 0.180, 5: 0.199; no guard: 0.236).
+   * Neck guard of the merging above: a pair whose boundary is shorter than
+   * MergeNeckRatio * sqrt(area of the smaller segment) merges after every
+   * other pair, so that a part attached through a short boundary (an arm, a
+   * fin, a leg) stays a part even when its junction is hardly concave. The
+   * boundary length is the summed length of the mesh edges between the two
+   * segments' faces; a hemisphere (cut 2 pi r, area 2 pi r^2) is at a ratio
+   * of 2.5, a finger of length 3 r at about 1.4 (more where the cut zig-
+   * zags). 0 disables the guard. Default 1.8 (see
+   * Documentation/PaperMapping.md).
    */
-  double MergeNeckRatio = 4.0;
+  double MergeNeckRatio = 1.8;
   /// @}
 
   FaceLabelRule FaceRule = FaceLabelRule::Majority;
+
+  /**
+   * The number of segments: 0 (default) the automatic cut of the merge
+   * order (SegmentHierarchy.h), K > 0 exactly max(K, number of connected
+   * components) segments, as long as there are that many fine segments
+   * (the seeds' segments before merging). Must be >= 0.
+   */
+  int NumberOfSegments = 0;
 
   /// The paper's method without any addition: PathMode::ShortestPathThenCost,
   /// LengthTerm::Printed, ConvexityTest::MeanCurvature, weights as printed
   /// (w1 = w2 = 0.4 on convex edges, 0.05 otherwise, w3 = 0.01), no
   /// boundary merging; the small-segment merging of the clustering is kept.
   static SegmentationOptions PaperLiteral();
+};
+
+/// One merge of the hierarchy (SegmentHierarchy.h): fine segment From
+/// joins fine segment Into (each the representative of its side).
+struct SegmentMerge
+{
+  Index Into = -1;
+  Index From = -1;
+  /// -1 for a small segment; else the concavity of the shared boundary
+  /// (radians), plus NeckPenalty for a neck.
+  double Score = 0.0;
 };
 
 /// Result of SegmentMesh.
@@ -240,9 +262,32 @@ struct SegmentationResult
   std::vector<double> Cost;
   Index NumberOfSegments = 0;
   /// Per segment, the seed vertex it grew from (-1 if none, e.g. a seedless
-  /// component).
+  /// component); for merged segments, the first seed in the list.
   std::vector<Index> SegmentSeed;
+
+  /// @name The hierarchy (SegmentHierarchy.h)
+  /// Any count of segments is a cut of it (CutSegmentation): the labels
+  /// above are the union of the Fine labels joined by the first MergesUsed
+  /// merges of Merges, renumbered.
+  /// @{
+  SegmentLabels Fine; ///< the fine segments, ids 0..n-1, with their seed index
+  /// Per fine segment, the seed vertex it grew from (-1 if none).
+  std::vector<Index> FineSegmentSeed;
+  std::vector<SegmentMerge> Merges; ///< in order, until one per component
+  Index AutomaticMerges = 0;        ///< merges of the automatic cut
+  Index MergesUsed = 0;             ///< merges of this result's cut
+  /// @}
 };
+
+/**
+ * Cuts the hierarchy of `result` again, at `numberOfSegments` segments
+ * (0: the automatic cut; see SegmentationOptions::NumberOfSegments): sets
+ * VertexLabels, FaceLabels, NumberOfSegments, SegmentSeed and MergesUsed
+ * from Fine and Merges, as SegmentMesh would with that count. `seeds` are
+ * the seeds SegmentMesh was given. Linear in the mesh size: this is how a
+ * change of the count alone is applied without segmenting again.
+ */
+void CutSegmentation(SegmentationResult& result, const std::vector<Index>& seeds, int numberOfSegments);
 
 /**
  * Segments a mesh by growing one segment from each seed (see the file

@@ -1,0 +1,305 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "meshseg/SegmentHierarchy.h"
+
+#include "meshseg/RegionGraph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace meshseg
+{
+
+namespace
+{
+
+/**
+ * The bend across mesh edge `e`, a cut between the faces of fine segments a
+ * and b: the angle between the area-weighted normals of a's and of b's faces
+ * around the edge (the faces with a vertex of e), positive when the two
+ * sides fold towards each other (concave), (n_b - n_a).(c_b - c_a) < 0 with
+ * c the sides' area centroids, negative when they fold away. Each side's normal is its own faces' only,
+ * so that a crease that the cut touches at one end (where the pieces of a
+ * flat disc meet its rim) does not bend the cut.
+ */
+double BendAcross(const TriMeshTopology& topo, const Points& V, const std::vector<Index>& faceLabels,
+  Index e, Index a, Index b, std::vector<Index>& faces)
+{
+  faces.clear();
+  for (Index v : topo.EdgeVertices(e))
+  {
+    for (Index f : topo.VertexFaces(v))
+    {
+      faces.push_back(f);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  Eigen::RowVector3d normal[2] = { Eigen::RowVector3d::Zero(), Eigen::RowVector3d::Zero() };
+  Eigen::RowVector3d centroid[2] = { Eigen::RowVector3d::Zero(), Eigen::RowVector3d::Zero() };
+  double area[2] = { 0.0, 0.0 };
+  const Triangles& F = topo.OrientedFaces();
+  for (Index f : faces)
+  {
+    const int side = faceLabels[f] == a ? 0 : faceLabels[f] == b ? 1 : -1;
+    const double A = topo.FaceAreas()[f];
+    if (side < 0 || !(A > 0.0))
+    {
+      continue;
+    }
+    normal[side] += A * topo.FaceNormals().row(f);
+    centroid[side] += (A / 3.0) * (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2)));
+    area[side] += A;
+  }
+  const double na = normal[0].norm(), nb = normal[1].norm();
+  if (!(area[0] > 0.0 && area[1] > 0.0 && na > 0.0 && nb > 0.0))
+  {
+    return 0.0;
+  }
+  const Eigen::RowVector3d ua = normal[0] / na, ub = normal[1] / nb;
+  const Eigen::RowVector3d towards = centroid[1] / area[1] - centroid[0] / area[0];
+  const double angle = std::acos(std::clamp(ua.dot(ub), -1.0, 1.0));
+  return (ub - ua).dot(towards) < 0.0 ? angle : -angle;
+}
+
+/// The boundaries between fine segments, one entry per mesh edge between
+/// faces of two segments: its length, length times its concave bend and
+/// length times its bend either way (BendAcross).
+std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Points& V, const SegmentLabels& fine)
+{
+  std::vector<RegionBoundary> boundaries;
+  std::vector<Index> faces;
+  for (Index e = 0; e < topo.NumEdges(); ++e)
+  {
+    const IndexRange ef = topo.EdgeFaces(e);
+    for (Index k = 1; k < ef.size(); ++k)
+    {
+      const Index a = fine.FaceLabels[ef[0]], b = fine.FaceLabels[ef[k]];
+      if (a != b)
+      {
+        const double length = topo.EdgeLength(e);
+        const double bend = BendAcross(topo, V, fine.FaceLabels, e, a, b, faces);
+        boundaries.push_back({ a, b, length, length * std::max(bend, 0.0), length * std::abs(bend) });
+      }
+    }
+  }
+  return boundaries;
+}
+
+/// The smallest segment below its area threshold that has a neighbour, -1
+/// if none.
+Index SmallestSmallSegment(RegionGraph& graph, const std::vector<double>& area,
+  const std::vector<double>& threshold)
+{
+  Index smallest = -1;
+  for (Index p = 0; p < static_cast<Index>(area.size()); ++p)
+  {
+    if (graph.Find(p) != p || graph.Neighbours(p).empty())
+    {
+      continue;
+    }
+    if (area[p] < threshold[p] && (smallest < 0 || area[p] < area[smallest]))
+    {
+      smallest = p;
+    }
+  }
+  return smallest;
+}
+
+/**
+ * The neighbouring pair of least score (see SegmentHierarchy.h); false when
+ * no pair is left. With `bySize`, the pair of least score times the square
+ * root of the smaller segment's share of its component's area instead.
+ */
+bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
+  const std::vector<double>& componentArea, double neckRatio, bool bySize, Index& a, Index& b,
+  double& score)
+{
+  a = -1;
+  double least = 0.0;
+  for (Index p = 0; p < static_cast<Index>(area.size()); ++p)
+  {
+    if (graph.Find(p) != p)
+    {
+      continue;
+    }
+    for (const RegionGraph::Link& l : graph.Neighbours(p))
+    {
+      if (l.To < p || l.Length <= 0.0)
+      {
+        continue;
+      }
+      const double smaller = std::min(area[p], area[l.To]);
+      const bool smoothConvex = l.Concavity <= 0.0 && l.Bend <= NeckSmoothBend * l.Length;
+      const bool neck = l.Length < neckRatio * std::sqrt(smaller) && !smoothConvex;
+      const double value = l.Concavity / l.Length + (neck ? NeckPenalty : 0.0);
+      const double key = bySize && componentArea[p] > 0.0 ? value * std::sqrt(smaller / componentArea[p]) : value;
+      // Ties by region ids, not by the order of the links (which follows
+      // the edge numbering, and so the vertex order of the faces).
+      if (a < 0 || key < least || (key == least && p == a && l.To < b))
+      {
+        least = key;
+        score = value;
+        a = p;
+        b = l.To;
+      }
+    }
+  }
+  return a >= 0;
+}
+
+} // namespace
+
+std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Points& V,
+  const SegmentLabels& fine, const SegmentationOptions& options, Index& automaticMerges)
+{
+  const Index n = static_cast<Index>(fine.SeedIndex.size());
+  std::vector<double> area(static_cast<std::size_t>(n), 0.0);
+  std::vector<double> componentArea(static_cast<std::size_t>(topo.NumComponents()), 0.0);
+  std::vector<Index> component(static_cast<std::size_t>(n), 0);
+  for (Index f = 0; f < topo.NumFaces(); ++f)
+  {
+    area[fine.FaceLabels[f]] += topo.FaceAreas()[f];
+    componentArea[topo.FaceComponents()[f]] += topo.FaceAreas()[f];
+    component[fine.FaceLabels[f]] = topo.FaceComponents()[f];
+  }
+  std::vector<double> threshold(static_cast<std::size_t>(n)), segmentComponentArea(static_cast<std::size_t>(n));
+  for (Index p = 0; p < n; ++p)
+  {
+    segmentComponentArea[p] = componentArea[component[p]];
+    threshold[p] = options.MinimumSegmentAreaFraction * segmentComponentArea[p];
+  }
+  RegionGraph graph(n);
+  std::vector<RegionBoundary> boundaries = FineBoundaries(topo, V, fine);
+  graph.Build(boundaries);
+
+  std::vector<SegmentMerge> order;
+  automaticMerges = -1;
+  for (;;)
+  {
+    SegmentMerge m;
+    const Index small = SmallestSmallSegment(graph, area, threshold);
+    if (small >= 0)
+    {
+      m = { graph.LongestBoundaryNeighbour(small), small, -1.0 };
+    }
+    else
+    {
+      Index a = -1, b = -1;
+      double score = 0.0;
+      // Past the automatic cut, small parts merge first (see the header).
+      const bool pastAutomatic = automaticMerges >= 0;
+      if (!LeastScorePair(graph, area, segmentComponentArea, options.MergeNeckRatio, pastAutomatic, a, b, score))
+      {
+        break;
+      }
+      if (!pastAutomatic && !(score < options.MergeConcavityThreshold))
+      {
+        automaticMerges = static_cast<Index>(order.size());
+        LeastScorePair(graph, area, segmentComponentArea, options.MergeNeckRatio, true, a, b, score);
+      }
+      // The larger segment absorbs the smaller (ties: the smaller id stays).
+      if (area[b] > area[a])
+      {
+        std::swap(a, b);
+      }
+      m = { a, b, score };
+    }
+    graph.Merge(m.From, m.Into);
+    area[m.Into] += area[m.From];
+    area[m.From] = 0.0;
+    order.push_back(m);
+  }
+  if (automaticMerges < 0)
+  {
+    automaticMerges = static_cast<Index>(order.size());
+  }
+  return order;
+}
+
+SegmentLabels CutMergeOrder(
+  const SegmentLabels& fine, const std::vector<SegmentMerge>& order, Index merges)
+{
+  const Index n = static_cast<Index>(fine.SeedIndex.size());
+  std::vector<Index> root(static_cast<std::size_t>(n));
+  for (Index p = 0; p < n; ++p)
+  {
+    root[p] = p;
+  }
+  auto find = [&root](Index x) {
+    while (root[x] != x)
+    {
+      root[x] = root[root[x]];
+      x = root[x];
+    }
+    return x;
+  };
+  for (Index k = 0; k < merges && k < static_cast<Index>(order.size()); ++k)
+  {
+    root[find(order[k].From)] = find(order[k].Into);
+  }
+  // Each segment: its smallest seed index and smallest vertex id.
+  std::vector<Index> seedIndex(static_cast<std::size_t>(n), -1);
+  std::vector<Index> minVertex(static_cast<std::size_t>(n), -1);
+  for (Index p = 0; p < n; ++p)
+  {
+    const Index r = find(p);
+    const Index s = fine.SeedIndex[p];
+    if (s >= 0 && (seedIndex[r] < 0 || s < seedIndex[r]))
+    {
+      seedIndex[r] = s;
+    }
+  }
+  for (Index v = 0; v < static_cast<Index>(fine.VertexLabels.size()); ++v)
+  {
+    const Index r = find(fine.VertexLabels[v]);
+    if (minVertex[r] < 0)
+    {
+      minVertex[r] = v;
+    }
+  }
+  std::vector<Index> roots;
+  for (Index p = 0; p < n; ++p)
+  {
+    if (find(p) == p)
+    {
+      roots.push_back(p);
+    }
+  }
+  // Segments with seeds by their first seed, then seedless ones by their
+  // smallest vertex id.
+  std::sort(roots.begin(), roots.end(), [&](Index a, Index b) {
+    const bool sa = seedIndex[a] >= 0, sb = seedIndex[b] >= 0;
+    if (sa != sb)
+    {
+      return sa;
+    }
+    return sa ? seedIndex[a] < seedIndex[b] : minVertex[a] < minVertex[b];
+  });
+  std::vector<Index> label(static_cast<std::size_t>(n), -1);
+  SegmentLabels out;
+  for (std::size_t i = 0; i < roots.size(); ++i)
+  {
+    label[roots[i]] = static_cast<Index>(i);
+    out.SeedIndex.push_back(seedIndex[roots[i]]);
+  }
+  out.VertexLabels.reserve(fine.VertexLabels.size());
+  for (Index l : fine.VertexLabels)
+  {
+    out.VertexLabels.push_back(label[find(l)]);
+  }
+  out.FaceLabels.reserve(fine.FaceLabels.size());
+  for (Index l : fine.FaceLabels)
+  {
+    out.FaceLabels.push_back(label[find(l)]);
+  }
+  return out;
+}
+
+Index MergesForSegments(Index fineSegments, const std::vector<SegmentMerge>& order, Index segments)
+{
+  const Index wanted = fineSegments - segments;
+  return std::max<Index>(0, std::min<Index>(wanted, static_cast<Index>(order.size())));
+}
+
+} // namespace meshseg

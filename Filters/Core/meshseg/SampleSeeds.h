@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SampleSeeds.h
+ * @brief Beyond the paper: farthest-point samples added to the seeds, so that
+ *        the segmentation starts from an over-segmentation which the merging
+ *        of SegmentMesh (Segmentation.h, SegmentHierarchy.h) then reduces.
+ *
+ * The paper's seeds are feature points, the tips of protrusions, and the
+ * centre; a body between protrusions (the trunk of an animal, the seat of a
+ * chair) gets a seed only through the centre rule, so its faces are shared
+ * out among the protrusions' segments. Samples spread over the whole surface
+ * give every part regions of its own; the merging joins the regions whose
+ * common boundary is not concave and keeps apart those separated by a
+ * concave crease or a neck.
+ *
+ * The samples are placed by farthest-point sampling along the edges
+ * (shortest edge paths), starting from the seeds already chosen: each sample
+ * is the vertex of its component farthest from every seed and sample so far
+ * (ties by position, so that the samples do not depend on the vertices'
+ * numbering); a component without a seed starts from its centre.
+ * Each component with faces gets a share of the count in proportion to its
+ * area (largest remainders, ties by component label), at most one sample
+ * per FacesPerSampleSeed of its faces.
+ */
+#ifndef meshseg_SampleSeeds_h
+#define meshseg_SampleSeeds_h
+
+#include "meshseg/Seeds.h"
+#include "meshseg/Topology.h"
+#include "meshseg/Types.h"
+
+namespace meshseg
+{
+
+/**
+ * The fewest faces per sample of a component: on a coarse mesh, fine
+ * segments of a handful of faces have boundaries too jagged to tell a neck
+ * from a smooth seam (an 80-face sphere cut into 30 of them stays in 30
+ * segments), so such a mesh gets fewer samples.
+ */
+constexpr Index FacesPerSampleSeed = 40;
+
+/**
+ * Appends `count` farthest-point samples to `seeds` (role SeedRole::Sample),
+ * shared out among the components with faces (see SampleSeeds.h). Fewer on
+ * a component with fewer than FacesPerSampleSeed faces per sample, or with
+ * fewer vertices than its share.
+ * @param topo      the mesh topology.
+ * @param V         the vertex positions (for ties).
+ * @param count     the number of samples (>= 0).
+ * @param seeds     the seeds so far (Seeds, Roles, Centres); the samples are
+ *                  appended.
+ * @param progress  optional; returning false throws meshseg::Aborted.
+ */
+void AddSampleSeeds(const TriMeshTopology& topo, const Points& V, int count, SeedResult& seeds,
+  const ProgressCallback& progress = {});
+
+} // namespace meshseg
+
+#endif

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SegmentHierarchy.h
+ * @brief The merging of the segmentation (Segmentation.h, clustering steps
+ *        3-4) as a hierarchy: the fine segments the seeds grow (an
+ *        over-segmentation when SeedOptions::NumberOfSampleSeeds adds
+ *        samples) and the order in which they merge, one pair at a time,
+ *        until each connected component is one segment. Cutting the order
+ *        after m merges gives the segmentation into (fine count - m)
+ *        segments, each the union of its fine segments: the automatic cut
+ *        stops at the first merge whose score reaches the threshold, an
+ *        exact count of segments cuts where that many remain.
+ *
+ * The order (deterministic, ties by region id):
+ *  1. small segments first: while some segment's area is below
+ *     SegmentationOptions::MinimumSegmentAreaFraction of its component's
+ *     area, the smallest one joins the neighbour it shares the longest
+ *     boundary with (score -1);
+ *  2. then the neighbouring pair of least score, the larger segment
+ *     absorbing the smaller. The score is the concavity of their shared
+ *     boundary, the mesh edges between faces of the two: the
+ *     length-weighted mean over those edges of the concave bend across the
+ *     edge (the angle between the two sides' normals around it, when they
+ *     fold towards each other; radians); plus NeckPenalty when the boundary
+ *     is a neck, shorter than MergeNeckRatio times the square root of the
+ *     smaller segment's area (a limb on a narrow junction stays a part even
+ *     where the junction is hardly concave, and merges last), unless the
+ *     surface is smooth and convex across it (no concave edge, mean bend
+ *     at most NeckSmoothBend: two patches of one round body are no parts);
+ *  3. past the automatic cut (the first pair whose score reaches
+ *     MergeConcavityThreshold), the pair of least score times the square
+ *     root of the smaller segment's share of its component's area: for
+ *     fewer segments than the automatic count, small parts join their
+ *     neighbours before large ones do (measured on the benchmark with the
+ *     humans' counts: 0.120 against 0.144 without the factor).
+ * Only segments that share a mesh edge between their faces are neighbours,
+ * so every union of fine segments is face-connected.
+ */
+#ifndef meshseg_SegmentHierarchy_h
+#define meshseg_SegmentHierarchy_h
+
+#include "meshseg/SegmentLabels.h"
+#include "meshseg/Segmentation.h"
+#include "meshseg/Topology.h"
+#include "meshseg/Types.h"
+
+#include <vector>
+
+namespace meshseg
+{
+
+/// Added to the score of a pair joined by a neck: above every concavity
+/// (at most pi) and every MergeConcavityThreshold (at most 3.2 in the
+/// filters), so that necks merge last and never in the automatic cut.
+constexpr double NeckPenalty = 4.0;
+
+/**
+ * A short boundary with no concave edge and a length-weighted mean bend of
+ * at most this (radians, about 8.6 degrees) is no neck: without the
+ * exception, the patches of a round body (a sphere with arms) met each
+ * other on "necks" and the body stayed in pieces. A sharp convex rim (a
+ * bearing's, a plier's) bends far more and stays a neck. On the 114
+ * benchmark models, against no exception: 1 - RI 0.1237 against 0.1251
+ * automatically, 0.1222 against 0.1225 with the humans' counts
+ * (MeshSegEvaluatePSB); 0.1 and 0.15 measure alike, 0.05 leaves the
+ * sphere's body in pieces, and dropping the concave-edge test costs 0.02.
+ */
+constexpr double NeckSmoothBend = 0.15;
+
+/**
+ * Builds the merge order of the fine segments `fine` (LabelFaces' result;
+ * its labels are the fine segment ids).
+ * @param topo         the mesh topology.
+ * @param V            the vertex positions.
+ * @param fine         the fine segments (vertex and face labels, seeds).
+ * @param options      MinimumSegmentAreaFraction, MergeNeckRatio and
+ *                     MergeConcavityThreshold (the automatic cut) are used.
+ * @return the merges in order; Into and From are fine segment ids (the
+ *         representative of each side when they merge), and AutomaticMerges
+ *         the length of the automatic cut.
+ */
+std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Points& V,
+  const SegmentLabels& fine, const SegmentationOptions& options, Index& automaticMerges);
+
+/**
+ * The segmentation after the first `merges` merges of `order`: the fine
+ * labels joined and renumbered 0..k-1 (segments holding seeds in the order
+ * of their first seed, then seedless ones by smallest vertex id), with the
+ * seed index of each segment (its smallest fine seed index).
+ */
+SegmentLabels CutMergeOrder(
+  const SegmentLabels& fine, const std::vector<SegmentMerge>& order, Index merges);
+
+/**
+ * The number of merges that leaves `segments` segments (clamped: never more
+ * merges than the order holds, never fewer than none).
+ */
+Index MergesForSegments(Index fineSegments, const std::vector<SegmentMerge>& order, Index segments);
+
+} // namespace meshseg
+
+#endif

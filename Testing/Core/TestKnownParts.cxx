@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Shapes whose parts are known by construction, segmented with the defaults
+// and scored with 1 - Rand index against those parts: the toy animal and
+// the cup of Data/ (built by Data/make_meshes.py as unions of simple solids;
+// a face belongs to the solid whose surface is nearest to its centre, as
+// Examples/Python/evaluate_against_truth.py labels them), and synthetic
+// shapes of TestMeshes.h. Automatically and with the right segment count.
+#include "meshseg/Pipeline.h"
+#include "meshseg/SegmentationMetrics.h"
+
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <vector>
+
+using namespace meshseg;
+using namespace meshseg::testing;
+
+namespace
+{
+
+using PartDistances = std::function<std::vector<double>(const Eigen::Vector3d&)>;
+
+double Ellipsoid(const Eigen::Vector3d& p, const Eigen::Vector3d& c, const Eigen::Vector3d& radii)
+{
+  return ((p - c).cwiseQuotient(radii).norm() - 1.0) * radii.minCoeff();
+}
+
+/// The parts of Data/animal.off (Data/make_meshes.py): body, head with neck,
+/// tail, four legs.
+std::vector<double> AnimalParts(const Eigen::Vector3d& p)
+{
+  std::vector<double> d;
+  d.push_back(Ellipsoid(p, { 0, 0, 0 }, { 1.4, 0.7, 0.6 }));
+  d.push_back(std::min(CapsuleSdf(p, { 1.1, 0, 0.2 }, { 1.5, 0, 0.5 }, 0.22),
+    Ellipsoid(p, { 1.75, 0, 0.6 }, { 0.45, 0.38, 0.36 })));
+  d.push_back(CapsuleSdf(p, { -1.2, 0, 0.1 }, { -2.0, 0, 0.9 }, 0.1));
+  for (double sx : { -0.85, 0.85 })
+  {
+    for (double sy : { -0.4, 0.4 })
+    {
+      d.push_back(CapsuleSdf(p, { sx, sy, -0.2 }, { sx * 1.1, sy * 1.3, -1.45 }, 0.17));
+    }
+  }
+  return d;
+}
+
+/// The parts of Data/cup.off: the body (wall and bottom) and the handle.
+std::vector<double> CupParts(const Eigen::Vector3d& p)
+{
+  const double r = std::hypot(p.x(), p.y());
+  const double wall = std::max(std::abs(r - 0.9) - 0.08, std::abs(p.z()) - 1.0);
+  const double bottom = std::max(r - 0.98, std::abs(p.z() + 0.92) - 0.08);
+  const Eigen::Vector3d q = p - Eigen::Vector3d(1.0, 0.0, 0.05);
+  const double ring = std::hypot(q.x(), q.z()) - 0.55;
+  const double handle = std::max(std::hypot(ring, q.y()) - 0.11, 0.86 - r);
+  return { std::min(wall, bottom), handle };
+}
+
+/// Each face's part: the one whose surface is nearest to the face's centre.
+std::vector<int> TruthLabels(const Mesh& m, const PartDistances& parts)
+{
+  std::vector<int> labels;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+  {
+    const Eigen::Vector3d c = (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))).transpose() / 3.0;
+    const std::vector<double> d = parts(c);
+    std::vector<double> a(d.size());
+    std::transform(d.begin(), d.end(), a.begin(), [](double x) { return std::abs(x); });
+    labels.push_back(static_cast<int>(std::min_element(a.begin(), a.end()) - a.begin()));
+  }
+  return labels;
+}
+
+double RandError(const Mesh& m, const std::vector<Index>& labels, const std::vector<int>& truth)
+{
+  return CompareSegmentations(m.V, m.F, std::vector<int>(labels.begin(), labels.end()), truth)
+    .RandIndexComplement;
+}
+
+/// True when every part of `truth` is mostly (by face count) in a segment
+/// of its own: no two parts share the segment that holds most of each.
+bool PartsInDistinctSegments(const std::vector<Index>& labels, const std::vector<int>& truth)
+{
+  const int parts = *std::max_element(truth.begin(), truth.end()) + 1;
+  const Index segments = *std::max_element(labels.begin(), labels.end()) + 1;
+  std::vector<std::vector<int>> count(static_cast<std::size_t>(parts), std::vector<int>(segments, 0));
+  for (std::size_t f = 0; f < labels.size(); ++f)
+  {
+    ++count[truth[f]][labels[f]];
+  }
+  std::vector<Index> major;
+  for (const std::vector<int>& c : count)
+  {
+    major.push_back(std::max_element(c.begin(), c.end()) - c.begin());
+  }
+  std::sort(major.begin(), major.end());
+  return std::adjacent_find(major.begin(), major.end()) == major.end();
+}
+
+struct Scores
+{
+  Index AutomaticSegments = 0;
+  double Automatic = 1.0;
+  bool AutomaticDistinct = false;
+  double WithCount = 1.0;
+  bool WithCountDistinct = false;
+};
+
+/// The default segmentation of `m`, automatic and at `parts` segments, against `truth`.
+Scores Segment(const Mesh& m, const std::vector<int>& truth, int parts, const std::string& what)
+{
+  Scores s;
+  PipelineResult r = RunPipeline(m.V, m.F);
+  s.AutomaticSegments = r.Segmentation.NumberOfSegments;
+  s.Automatic = RandError(m, r.Segmentation.FaceLabels, truth);
+  s.AutomaticDistinct = PartsInDistinctSegments(r.Segmentation.FaceLabels, truth);
+  CutSegmentation(r.Segmentation, r.Seeds.Seeds, parts);
+  EXPECT_EQ(r.Segmentation.NumberOfSegments, parts) << what;
+  s.WithCount = RandError(m, r.Segmentation.FaceLabels, truth);
+  s.WithCountDistinct = PartsInDistinctSegments(r.Segmentation.FaceLabels, truth);
+  std::cout << what << ": automatic " << s.AutomaticSegments << " segments, 1 - RI " << s.Automatic << "; "
+            << parts << " segments: 1 - RI " << s.WithCount << "\n";
+  return s;
+}
+
+std::vector<int> SphereWithArmsTruth(const ArmShape& a)
+{
+  std::vector<int> truth;
+  for (Eigen::Index f = 0; f < a.M.F.rows(); ++f)
+  {
+    // The region most of the face's vertices are in.
+    const int r0 = a.Region(a.M.F(f, 0)), r1 = a.Region(a.M.F(f, 1)), r2 = a.Region(a.M.F(f, 2));
+    truth.push_back(1 + (r1 == r2 ? r1 : r0));
+  }
+  return truth;
+}
+
+} // namespace
+
+// What holds today: each known part is a segment of its own, and a sphere
+// with k arms comes out in its k + 1 parts without being told k.
+
+TEST(KnownParts, ToyAnimalPartsAreSegments)
+{
+  Mesh m;
+  ASSERT_TRUE(LoadOFF(RepositoryDataFile("animal.off"), m));
+  const Scores s = Segment(m, TruthLabels(m, AnimalParts), 7, "toy animal");
+  EXPECT_TRUE(s.AutomaticDistinct);
+  EXPECT_TRUE(s.WithCountDistinct);
+}
+
+TEST(KnownParts, CupWithCountIsBodyAndHandle)
+{
+  Mesh m;
+  ASSERT_TRUE(LoadOFF(RepositoryDataFile("cup.off"), m));
+  const Scores s = Segment(m, TruthLabels(m, CupParts), 2, "cup");
+  EXPECT_TRUE(s.WithCountDistinct);
+  EXPECT_LE(s.WithCount, 0.05);
+}
+
+TEST(KnownParts, SphereWithArmsCountsItsParts)
+{
+  for (int k : { 3, 5, 6 })
+  {
+    const ArmShape a = SphereWithArms(k, 4);
+    const Scores s = Segment(a.M, SphereWithArmsTruth(a), k + 1, "sphere with " + std::to_string(k) + " arms");
+    EXPECT_EQ(s.AutomaticSegments, k + 1) << k << " arms";
+    EXPECT_TRUE(s.AutomaticDistinct) << k << " arms";
+  }
+}
+
+// The bars of the quality issue that are not met yet (run them with
+// --gtest_also_run_disabled_tests): the toy animal automatically in exactly
+// its 7 parts under 0.05 (today 8: the neck is a segment of its own, and
+// the tail's segment takes a cap of the body), the cup automatically in 2
+// (today its floor, a fan of long thin triangles, comes apart in pieces),
+// and every sphere with arms under 0.05 (5 arms: 0.107, boundaries off the
+// junctions).
+
+TEST(KnownParts, DISABLED_ToyAnimalSevenPartsUnderBar)
+{
+  Mesh m;
+  ASSERT_TRUE(LoadOFF(RepositoryDataFile("animal.off"), m));
+  const Scores s = Segment(m, TruthLabels(m, AnimalParts), 7, "toy animal");
+  EXPECT_EQ(s.AutomaticSegments, 7);
+  EXPECT_LE(s.Automatic, 0.05);
+  EXPECT_LE(s.WithCount, 0.05);
+}
+
+TEST(KnownParts, DISABLED_CupAutomaticBodyAndHandle)
+{
+  Mesh m;
+  ASSERT_TRUE(LoadOFF(RepositoryDataFile("cup.off"), m));
+  const Scores s = Segment(m, TruthLabels(m, CupParts), 2, "cup");
+  EXPECT_EQ(s.AutomaticSegments, 2);
+  EXPECT_LE(s.Automatic, 0.05);
+}
+
+TEST(KnownParts, DISABLED_SphereWithArmsUnderBar)
+{
+  for (int k : { 3, 5, 6 })
+  {
+    const ArmShape a = SphereWithArms(k, 4);
+    const Scores s = Segment(a.M, SphereWithArmsTruth(a), k + 1, "sphere with " + std::to_string(k) + " arms");
+    EXPECT_LE(s.Automatic, 0.05) << k << " arms";
+    EXPECT_LE(s.WithCount, 0.05) << k << " arms";
+  }
+}
