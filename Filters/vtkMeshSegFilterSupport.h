@@ -81,7 +81,8 @@ void SetCurvatureOptions(Filter* f, const meshseg::CurvatureOptions& o)
   f->SetFitLinearTerms(o.FitLinearTerms);
 }
 
-/// Filters with MaximumNumberOfSeeds, Radius, RadiusFactor and CentreRule.
+/// Filters with MaximumNumberOfSeeds, Radius, RadiusFactor, CentreRule and
+/// NumberOfSampleSeeds.
 template <class Filter>
 meshseg::SeedOptions SeedOptionsOf(Filter* f)
 {
@@ -90,6 +91,7 @@ meshseg::SeedOptions SeedOptionsOf(Filter* f)
   o.Radius = f->GetRadius();
   o.RadiusFactor = f->GetRadiusFactor();
   o.CentreRule = f->GetCentreRule();
+  o.NumberOfSampleSeeds = f->GetNumberOfSampleSeeds();
   return o;
 }
 
@@ -100,6 +102,7 @@ void SetSeedOptions(Filter* f, const meshseg::SeedOptions& o)
   f->SetRadius(o.Radius);
   f->SetRadiusFactor(o.RadiusFactor);
   f->SetCentreRule(o.CentreRule);
+  f->SetNumberOfSampleSeeds(o.NumberOfSampleSeeds);
 }
 
 /// Filters with the properties of vtkMeshSegSegmentation.
@@ -120,6 +123,7 @@ meshseg::SegmentationOptions SegmentationOptionsOf(Filter* f)
   o.ConcaveCreaseFactor = f->GetConcaveCreaseFactor();
   o.MergeConcavityThreshold = f->GetMergeConcavityThreshold();
   o.MergeNeckRatio = f->GetMergeNeckRatio();
+  o.NumberOfSegments = f->GetNumberOfSegments();
   return o;
 }
 
@@ -138,6 +142,7 @@ void SetSegmentationOptions(Filter* f, const meshseg::SegmentationOptions& o)
   f->SetConcaveCreaseFactor(o.ConcaveCreaseFactor);
   f->SetMergeConcavityThreshold(o.MergeConcavityThreshold);
   f->SetMergeNeckRatio(o.MergeNeckRatio);
+  f->SetNumberOfSegments(o.NumberOfSegments);
 }
 
 template <class Filter>
@@ -157,6 +162,7 @@ void PrintSegmentationOptions(Filter* f, ostream& os, vtkIndent indent)
   os << indent << "ConcaveCreaseFactor: " << f->GetConcaveCreaseFactor() << "\n";
   os << indent << "MergeConcavityThreshold: " << f->GetMergeConcavityThreshold() << "\n";
   os << indent << "MergeNeckRatio: " << f->GetMergeNeckRatio() << "\n";
+  os << indent << "NumberOfSegments: " << f->GetNumberOfSegments() << "\n";
 }
 
 template <class Filter>
@@ -166,6 +172,7 @@ void PrintSeedOptions(Filter* f, ostream& os, vtkIndent indent)
   os << indent << "Radius: " << f->GetRadius() << "\n";
   os << indent << "RadiusFactor: " << f->GetRadiusFactor() << "\n";
   os << indent << "CentreRule: " << (f->GetCentreRule() ? "On" : "Off") << "\n";
+  os << indent << "NumberOfSampleSeeds: " << f->GetNumberOfSampleSeeds() << "\n";
 }
 }
 

@@ -49,6 +49,8 @@ const char* RoleName(meshseg::SeedRole role)
       return "basic";
     case meshseg::SeedRole::Lucky:
       return "lucky";
+    case meshseg::SeedRole::Sample:
+      return "sample";
     case meshseg::SeedRole::User:
       break;
   }
@@ -159,9 +161,39 @@ void AddSegmentArrays(vtkPolyData* output, const meshseg::SegmentationResult& re
   count->SetName("NumberOfSegments");
   count->InsertNextValue(static_cast<int>(result.NumberOfSegments));
   output->GetFieldData()->AddArray(count);
+
+  // The hierarchy: the fine segments and their merges, so that any count of
+  // segments can be had from this output (see the class documentation of
+  // vtkMeshSegSegmentation).
+  vtkNew<vtkIntArray> fine;
+  fine->SetName("FineSegmentId");
+  fine->SetNumberOfTuples(static_cast<vtkIdType>(result.Fine.FaceLabels.size()));
+  std::copy(result.Fine.FaceLabels.begin(), result.Fine.FaceLabels.end(), fine->GetPointer(0));
+  output->GetCellData()->AddArray(fine);
+  vtkNew<vtkIntArray> merges;
+  merges->SetName("SegmentMerges");
+  merges->SetNumberOfComponents(2);
+  merges->SetComponentName(0, "Into");
+  merges->SetComponentName(1, "From");
+  vtkNew<vtkDoubleArray> scores;
+  scores->SetName("SegmentMergeScores");
+  for (const meshseg::SegmentMerge& m : result.Merges)
+  {
+    const int pair[2] = { static_cast<int>(m.Into), static_cast<int>(m.From) };
+    merges->InsertNextTypedTuple(pair);
+    scores->InsertNextValue(m.Score);
+  }
+  output->GetFieldData()->AddArray(merges);
+  output->GetFieldData()->AddArray(scores);
+  vtkNew<vtkIntArray> automatic;
+  automatic->SetName("AutomaticNumberOfSegments");
+  automatic->InsertNextValue(
+    static_cast<int>(result.FineSegmentSeed.size()) - static_cast<int>(result.AutomaticMerges));
+  output->GetFieldData()->AddArray(automatic);
 }
 
-void AddStageSeconds(vtkPolyData* output, const std::vector<std::pair<std::string, double>>& stages)
+void AddStageSeconds(vtkPolyData* output, const std::vector<std::pair<std::string, double>>& stages,
+  const std::vector<int>& reused)
 {
   vtkNew<vtkDoubleArray> seconds;
   seconds->SetName("StageSeconds");
@@ -174,5 +206,15 @@ void AddStageSeconds(vtkPolyData* output, const std::vector<std::pair<std::strin
   }
   output->GetFieldData()->AddArray(seconds);
   output->GetFieldData()->AddArray(names);
+  if (!reused.empty())
+  {
+    vtkNew<vtkIntArray> flags;
+    flags->SetName("StageReused");
+    for (int r : reused)
+    {
+      flags->InsertNextValue(r);
+    }
+    output->GetFieldData()->AddArray(flags);
+  }
 }
 }

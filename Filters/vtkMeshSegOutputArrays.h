@@ -39,7 +39,7 @@ void AddFeaturePointArrays(vtkPolyData* output, const meshseg::FeaturePointResul
 
 /**
  * Point array SeedId (-1, or the seed's position in the list), field arrays
- * SeedPointIds and SeedRoles ("centre", "basic", "lucky", "user"), and in
+ * SeedPointIds and SeedRoles ("centre", "basic", "lucky", "user", "sample"), and in
  * `seedsOutput` the seeds as vertices with point arrays SeedId, SeedRole
  * (the meshseg::SeedRole value, active scalars) and vtkOriginalPointIds.
  */
@@ -49,12 +49,20 @@ void AddSeedArrays(vtkPolyData* output, vtkPolyData* seedsOutput, const meshseg:
  * Point and cell arrays SegmentId (the cell array is the active scalars and
  * no point array is, so that viewers such as ParaView colour the faces by
  * label by default), point array SegmentCost (NaN where no seed reaches)
- * and field array NumberOfSegments.
+ * and field array NumberOfSegments; and the hierarchy: cell array
+ * FineSegmentId (the fine segments before merging), field arrays
+ * SegmentMerges (2 components Into, From: fine segment ids, in merge
+ * order), SegmentMergeScores and AutomaticNumberOfSegments.
  */
 void AddSegmentArrays(vtkPolyData* output, const meshseg::SegmentationResult& result);
 
-/// Field arrays StageSeconds and StageNames: one tuple per (name, seconds).
-void AddStageSeconds(vtkPolyData* output, const std::vector<std::pair<std::string, double>>& stages);
+/**
+ * Field arrays StageSeconds and StageNames: one tuple per (name, seconds);
+ * with `reused` (one flag per stage), StageReused too: 1 for a stage whose
+ * result was reused from an earlier execution.
+ */
+void AddStageSeconds(vtkPolyData* output, const std::vector<std::pair<std::string, double>>& stages,
+  const std::vector<int>& reused = {});
 }
 
 #endif

@@ -12,12 +12,26 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 #include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkMeshSegPointGuidedSegmentation);
+
+//------------------------------------------------------------------------------
+struct vtkMeshSegPointGuidedSegmentation::CachedStages
+{
+  // What the stages were computed from.
+  vtkMTimeType OptionsTime = 0;
+  vtkDataObject* Input = nullptr; // compared, never dereferenced
+  vtkMTimeType InputTime = 0;
+  vtkDataObject* Points = nullptr;
+  vtkMTimeType PointsTime = 0;
+  bool UserSeeds = false;
+  meshseg::PipelineResult Result;
+};
 
 //------------------------------------------------------------------------------
 vtkMeshSegPointGuidedSegmentation::vtkMeshSegPointGuidedSegmentation()
@@ -36,9 +50,44 @@ vtkMeshSegPointGuidedSegmentation::vtkMeshSegPointGuidedSegmentation()
 }
 
 //------------------------------------------------------------------------------
+vtkMeshSegPointGuidedSegmentation::~vtkMeshSegPointGuidedSegmentation() = default;
+
+//------------------------------------------------------------------------------
+void vtkMeshSegPointGuidedSegmentation::SetNumberOfSegments(int count)
+{
+  count = std::clamp(count, this->GetNumberOfSegmentsMinValue(), this->GetNumberOfSegmentsMaxValue());
+  if (count != this->NumberOfSegments)
+  {
+    this->NumberOfSegments = count;
+    this->ChangingSegmentCount = true;
+    this->Modified();
+    this->ChangingSegmentCount = false;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMeshSegPointGuidedSegmentation::Modified()
+{
+  this->Superclass::Modified();
+  if (!this->ChangingSegmentCount)
+  {
+    this->OptionsTime = this->GetMTime();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMeshSegPointGuidedSegmentation::ReleaseCachedStages()
+{
+  this->Cache.reset();
+}
+
+//------------------------------------------------------------------------------
 void vtkMeshSegPointGuidedSegmentation::SetToPaperLiteral()
 {
-  vtkMeshSegInternal::SetSegmentationOptions(this, meshseg::SegmentationOptions::PaperLiteral());
+  meshseg::SegmentationOptions paper = meshseg::SegmentationOptions::PaperLiteral();
+  paper.NumberOfSegments = this->NumberOfSegments;
+  vtkMeshSegInternal::SetSegmentationOptions(this, paper);
+  this->SetNumberOfSampleSeeds(meshseg::SeedOptions::PaperLiteral().NumberOfSampleSeeds);
 }
 
 //------------------------------------------------------------------------------
@@ -89,20 +138,59 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
     return 0;
   }
 
-  meshseg::PipelineResult r;
-  try
+  // The input as the pipeline gives it (`input` may be a cleaned copy).
+  vtkDataObject* pipelineInput = this->GetInputDataObject(0, 0);
+  vtkDataObject* pipelinePoints =
+    this->GetNumberOfInputConnections(1) > 0 ? this->GetInputDataObject(1, 0) : nullptr;
+  CachedStages* cache = this->Cache.get();
+  const bool reuse = cache && cache->OptionsTime == this->OptionsTime &&
+    cache->Input == pipelineInput && pipelineInput && cache->InputTime == pipelineInput->GetMTime() &&
+    cache->Points == pipelinePoints &&
+    cache->PointsTime == (pipelinePoints ? pipelinePoints->GetMTime() : 0) &&
+    cache->Result.Segmentation.FaceLabels.size() == static_cast<size_t>(this->PreparedMesh().F.rows());
+  if (reuse)
   {
-    r = meshseg::RunPipeline(this->PreparedMesh().V, this->PreparedMesh().F, options,
-      vtkMeshSegInternal::MakeProgress(this));
+    try
+    {
+      meshseg::CutSegmentation(cache->Result.Segmentation, cache->Result.Seeds.Seeds, this->NumberOfSegments);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("Cannot segment: " << e.what());
+      return 0;
+    }
   }
-  catch (const meshseg::Aborted&)
+  else
   {
-    return 1; // empty output
+    this->Cache.reset();
+    auto fresh = std::make_unique<CachedStages>();
+    try
+    {
+      fresh->Result = meshseg::RunPipeline(this->PreparedMesh().V, this->PreparedMesh().F, options,
+        vtkMeshSegInternal::MakeProgress(this));
+    }
+    catch (const meshseg::Aborted&)
+    {
+      return 1; // empty output
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("Cannot segment: " << e.what());
+      return 0;
+    }
+    fresh->OptionsTime = this->OptionsTime;
+    fresh->Input = pipelineInput;
+    fresh->InputTime = pipelineInput ? pipelineInput->GetMTime() : 0;
+    fresh->Points = pipelinePoints;
+    fresh->PointsTime = pipelinePoints ? pipelinePoints->GetMTime() : 0;
+    this->Cache = std::move(fresh);
+    cache = this->Cache.get();
   }
-  catch (const std::exception& e)
+  const meshseg::PipelineResult& r = cache->Result;
+  if (r.Segmentation.NumberOfSegments < options.Segmentation.NumberOfSegments)
   {
-    vtkErrorMacro("Cannot segment: " << e.what());
-    return 0;
+    vtkWarningMacro("NumberOfSegments is " << options.Segmentation.NumberOfSegments << " but the seeds grew "
+      << r.Segmentation.NumberOfSegments << " segments only: raise NumberOfSampleSeeds for more.");
   }
 
   // The arrays of every stage, as the step filters would add them.
@@ -116,10 +204,22 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
   vtkMeshSegInternal::AddSegmentArrays(output, r.Segmentation);
   const double total =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  vtkMeshSegInternal::AddStageSeconds(output,
-    { { "topology", r.SecondsTopology }, { "curvature", r.SecondsCurvature },
-      { "feature points", r.SecondsFeaturePoints }, { "seeds", r.SecondsSeeds },
-      { "segmentation", r.SecondsSegmentation }, { "total", total } });
+  if (reuse)
+  {
+    // Only the cut of the hierarchy ran: the other stages took no time.
+    vtkMeshSegInternal::AddStageSeconds(output,
+      { { "topology", 0.0 }, { "curvature", 0.0 }, { "feature points", 0.0 }, { "seeds", 0.0 },
+        { "segmentation", total }, { "total", total } },
+      { 1, 1, 1, 1, 0, 0 });
+  }
+  else
+  {
+    vtkMeshSegInternal::AddStageSeconds(output,
+      { { "topology", r.SecondsTopology }, { "curvature", r.SecondsCurvature },
+        { "feature points", r.SecondsFeaturePoints }, { "seeds", r.SecondsSeeds },
+        { "segmentation", r.SecondsSegmentation }, { "total", total } },
+      { 0, 0, 0, 0, 0, 0 });
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

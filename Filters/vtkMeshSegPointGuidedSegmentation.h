@@ -30,8 +30,20 @@
  * field data `NumberOfSegments`, `SeedPointIds`, `SeedRoles`, and
  * `StageSeconds` (one tuple per stage, named by `StageNames`: topology,
  * curvature, feature points (with the geodesic solver's set-up), seeds,
- * segmentation, total). With given seeds the feature-point arrays are
- * absent and those two stages take no time.
+ * segmentation, total) with `StageReused` (1 for a stage taken from the
+ * previous execution, 0 for one computed). With given seeds the
+ * feature-point arrays are absent and those two stages take no time.
+ * The merge hierarchy the segments are cut from is in the output too (cell
+ * array `FineSegmentId`, field arrays `SegmentMerges`, `SegmentMergeScores`,
+ * `AutomaticNumberOfSegments`; see vtkMeshSegSegmentation), so that any
+ * count of segments can be had from one run.
+ *
+ * NumberOfSegments is cheap to change: when it is the only change since the
+ * last execution (same input, same other properties), the filter cuts the
+ * hierarchy it kept at the new count instead of running the stages again
+ * (a ParaView slider re-executes at once; StageReused says which stages were
+ * reused). ReleaseCachedStages frees what it keeps.
+ *
  * Output port 1: the seeds as vertices (`SeedId`, `SeedRole`), for glyphs.
  *
  * @sa vtkMeshSegCurvatures vtkMeshSegFeaturePoints vtkMeshSegSeedSelection
@@ -43,6 +55,7 @@
 #include "MeshSegFiltersModule.h" // for export macro
 #include "vtkMeshSegMeshAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
 
 class MESHSEGFILTERS_EXPORT vtkMeshSegPointGuidedSegmentation : public vtkMeshSegMeshAlgorithm
@@ -94,6 +107,8 @@ public:
   vtkSetMacro(CentreRule, bool);
   vtkGetMacro(CentreRule, bool);
   vtkBooleanMacro(CentreRule, bool);
+  vtkSetClampMacro(NumberOfSampleSeeds, int, 0, 1000);
+  vtkGetMacro(NumberOfSampleSeeds, int);
   /** Seeds given by point id instead of selected (with those of port 1). */
   void AddSeedId(vtkIdType id);
   void RemoveAllSeedIds();
@@ -134,7 +149,34 @@ public:
   vtkGetMacro(MergeNeckRatio, double);
   ///@}
 
-  /** Sets the segmentation step to the paper's literal reading. */
+  ///@{
+  /**
+   * The number of segments: 0 (default) automatic, K > 0 exactly
+   * max(K, number of connected components) segments, cut from the merge
+   * hierarchy (see vtkMeshSegSegmentation::SetNumberOfSegments). Changing
+   * only this re-executes from cached stages: curvature, geodesics, seeds
+   * and the assignment are not computed again.
+   */
+  void SetNumberOfSegments(int count);
+  int GetNumberOfSegmentsMinValue() { return 0; }
+  int GetNumberOfSegmentsMaxValue() { return 10000; }
+  vtkGetMacro(NumberOfSegments, int);
+  ///@}
+
+  /**
+   * Frees what the filter keeps from its last execution for a change of
+   * NumberOfSegments alone (the stages' results, about the size of the
+   * output's arrays). The next execution computes every stage.
+   */
+  void ReleaseCachedStages();
+
+  /// Every change but one of NumberOfSegments also invalidates the cache.
+  void Modified() override;
+
+  /**
+   * Sets the seeds (no sample seeds) and the segmentation step to the
+   * paper's literal reading; NumberOfSegments is kept.
+   */
   void SetToPaperLiteral();
 
   /** Optional second input: points whose nearest vertices become the seeds. */
@@ -145,7 +187,7 @@ public:
 
 protected:
   vtkMeshSegPointGuidedSegmentation();
-  ~vtkMeshSegPointGuidedSegmentation() override = default;
+  ~vtkMeshSegPointGuidedSegmentation() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int ExecuteMesh(vtkPolyData* mesh, vtkDataSet* points, vtkPolyData* output,
@@ -164,6 +206,7 @@ protected:
   double Radius = 0.0;
   double RadiusFactor = 0.0;
   bool CentreRule = false;
+  int NumberOfSampleSeeds = 0;
   std::vector<vtkIdType> SeedIds;
   int PathMode = 0;
   int LengthTerm = 0;
@@ -177,8 +220,16 @@ protected:
   double ConcaveCreaseFactor = 0.0;
   double MergeConcavityThreshold = 0.0;
   double MergeNeckRatio = 0.0;
+  int NumberOfSegments = 0;
 
 private:
+  // The stages' results of the last execution, reused when only
+  // NumberOfSegments changed since (same input, same other options).
+  struct CachedStages;
+  std::unique_ptr<CachedStages> Cache;
+  vtkMTimeType OptionsTime = 0; // of the last change but of NumberOfSegments
+  bool ChangingSegmentCount = false;
+
   vtkMeshSegPointGuidedSegmentation(const vtkMeshSegPointGuidedSegmentation&) = delete;
   void operator=(const vtkMeshSegPointGuidedSegmentation&) = delete;
 };

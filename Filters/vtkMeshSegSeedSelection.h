@@ -11,7 +11,10 @@
  *   the Hausdorff diversity to the seed set is added (eqs. 5, 7-9), until
  *   MaximumNumberOfSeeds or no candidate is left;
  * - the centre itself when it lies in a part of its own (CentreRule; see
- *   meshseg::SelectSeeds for the test used).
+ *   meshseg::SelectSeeds for the test used);
+ * - beyond the paper, NumberOfSampleSeeds farthest-point samples over the
+ *   whole surface (role "sample"; meshseg::AddSampleSeeds), from which the
+ *   segmentation's merge hierarchy starts.
  * Each connected component gets its own centre and seeds. Each property's
  * meaning and default is stated once, at the field of meshseg::SeedOptions
  * (or FeaturePointOptions) it sets (Filters/Core/meshseg/Seeds.h).
@@ -28,9 +31,9 @@
  * Output port 0: the input (shallow copy, every array passed through) with
  * the point array `SeedId` (int: -1 for non-seeds, 0..k-1 in selection
  * order) and the field data `SeedPointIds` (vtkIdType) and `SeedRoles`
- * (strings "centre", "basic", "lucky", "user"), in seed order.
+ * (strings "centre", "basic", "lucky", "user", "sample"), in seed order.
  * Output port 1: the seeds as vertices, with point arrays `SeedId`,
- * `SeedRole` (int: 0 centre, 1 basic, 2 lucky, 3 user) and
+ * `SeedRole` (int: 0 centre, 1 basic, 2 lucky, 3 user, 4 sample) and
  * `vtkOriginalPointIds`, for glyphs.
  *
  * @sa vtkMeshSegFeaturePoints vtkMeshSegSegmentation
@@ -91,6 +94,17 @@ public:
 
   ///@{
   /**
+   * Beyond the paper: farthest-point samples added after the paper's seeds,
+   * 0 (the paper's seeds only) to 1000, so that the segmentation starts from
+   * an over-segmentation that its merge hierarchy reduces. Default:
+   * meshseg::SeedOptions::NumberOfSampleSeeds.
+   */
+  vtkSetClampMacro(NumberOfSampleSeeds, int, 0, 1000);
+  vtkGetMacro(NumberOfSampleSeeds, int);
+  ///@}
+
+  ///@{
+  /**
    * How AverageGeodesicDistance / FeaturePoint are computed when the input
    * lacks them (see vtkMeshSegFeaturePoints): FeaturePointMode ALL or
    * SAMPLED, the number of samples, and the geodesic method EXACT, HEAT or
@@ -143,6 +157,7 @@ protected:
   double Radius = 0.0;
   double RadiusFactor = 0.0;
   bool CentreRule = false;
+  int NumberOfSampleSeeds = 0;
   int FeaturePointMode = 0;
   int NumberOfSamples = 0;
   int GeodesicMethod = 0;

@@ -51,7 +51,9 @@ vtkMeshSegSegmentation::vtkMeshSegSegmentation()
 //------------------------------------------------------------------------------
 void vtkMeshSegSegmentation::SetToPaperLiteral()
 {
-  vtkMeshSegInternal::SetSegmentationOptions(this, meshseg::SegmentationOptions::PaperLiteral());
+  meshseg::SegmentationOptions paper = meshseg::SegmentationOptions::PaperLiteral();
+  paper.NumberOfSegments = this->NumberOfSegments;
+  vtkMeshSegInternal::SetSegmentationOptions(this, paper);
 }
 
 //------------------------------------------------------------------------------

@@ -119,8 +119,8 @@ public:
    * Beyond the paper: the extra cost factor of concave creases (0 off, up to
    * 1000); the concavity (radians, 0 off, up to 3.2) below which the shared
    * boundary of two segments makes them merge; and the neck guard of that
-   * merge: no merge when the boundary is shorter than MergeNeckRatio times the
-   * square root of the smaller segment's area (0 off, up to 1000). Meanings
+   * merge: a boundary shorter than MergeNeckRatio times the square root of
+   * the smaller segment's area merges last (0 off, up to 1000). Meanings
    * and defaults: meshseg::SegmentationOptions::ConcaveCreaseFactor,
    * MergeConcavityThreshold and MergeNeckRatio.
    */
@@ -132,7 +132,24 @@ public:
   vtkGetMacro(MergeNeckRatio, double);
   ///@}
 
-  /** Sets every option to the paper's literal reading (no additions). */
+  ///@{
+  /**
+   * The number of segments, 0 (default: automatic) to 10000. K > 0 gives
+   * exactly max(K, number of connected components) segments (each
+   * component gets its share), as long as the seeds grew that many fine
+   * segments: a cut of the merge hierarchy, which the output holds in the
+   * field arrays SegmentMerges and SegmentMergeScores (any other count is a
+   * cut of the same hierarchy, see FineSegmentId). Meaning:
+   * meshseg::SegmentationOptions::NumberOfSegments.
+   */
+  vtkSetClampMacro(NumberOfSegments, int, 0, 10000);
+  vtkGetMacro(NumberOfSegments, int);
+  ///@}
+
+  /**
+   * Sets every option to the paper's literal reading (no additions);
+   * NumberOfSegments is kept.
+   */
   void SetToPaperLiteral();
 
 protected:
@@ -157,6 +174,7 @@ protected:
   double ConcaveCreaseFactor = 0.0;
   double MergeConcavityThreshold = 0.0;
   double MergeNeckRatio = 0.0;
+  int NumberOfSegments = 0;
 
 private:
   vtkMeshSegSegmentation(const vtkMeshSegSegmentation&) = delete;

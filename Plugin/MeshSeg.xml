@@ -335,6 +335,11 @@
         <BooleanDomain name="bool" />
         <Documentation>Add the centre (minimum of A) as a seed when it lies in a part of its own.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfSampleSeeds" label="Number Of Sample Seeds"
+                         command="SetNumberOfSampleSeeds" number_of_elements="1" default_values="32">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>Beyond the paper: farthest-point samples added after the paper's seeds (at most one per 40 faces), so that the segmentation starts from an over-segmentation that its merging reduces. 0: the paper's seeds only.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FeaturePointMode" label="Feature Point Mode"
                          command="SetFeaturePointMode" number_of_elements="1" default_values="1"
                          panel_visibility="advanced">
@@ -368,6 +373,7 @@
         <Property name="RadiusFactor" />
         <Property name="Radius" />
         <Property name="CentreRule" />
+        <Property name="NumberOfSampleSeeds" />
       </PropertyGroup>
       <PropertyGroup label="Distance Function">
         <Property name="FeaturePointMode" />
@@ -386,11 +392,12 @@
                  class="vtkMeshSegSegmentation"
                  label="Seed Guided Segmentation">
       <Documentation short_help="Segments a mesh from its seeds."
-                     long_help="Every vertex joins the seed of least path cost (arc length, angular distance and a curvature correction; Jiao et al. 2015 eqs. 10-14), then segments are made connected and small ones merged.">
+                     long_help="Every vertex joins the seed of least path cost (arc length, angular distance and a curvature correction; Jiao et al. 2015 eqs. 10-14), then segments are made connected and merged, least concave boundary first, into a hierarchy cut automatically or at Number Of Segments.">
         Needs the SeedId point array of Seed Selection (and uses the curvature
         arrays of Curvatures (Two-Ring) when present). Adds point and cell arrays
-        SegmentId (the cell array is coloured), SegmentCost and the field
-        NumberOfSegments. Polygons are triangulated internally and keep their
+        SegmentId (the cell array is coloured), SegmentCost, the field
+        NumberOfSegments and the merge hierarchy (FineSegmentId,
+        SegmentMerges, SegmentMergeScores). Polygons are triangulated internally and keep their
         own label. The defaults are the setting measured best on the Princeton
         benchmark; the paper's literal reading is available through the
         advanced properties.
@@ -405,6 +412,11 @@
         </DataTypeDomain>
         <Documentation>A surface mesh with the SeedId array of Seed Selection.</Documentation>
       </InputProperty>
+      <IntVectorProperty name="NumberOfSegments" label="Number Of Segments"
+                         command="SetNumberOfSegments" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>0: automatic. K: exactly K segments (one per connected component at least), cut from the merge hierarchy kept in the output (the slider goes to 100; the filter takes up to 10000).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="PathMode" label="Path Mode" command="SetPathMode"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <EnumerationDomain name="enum">
@@ -456,19 +468,19 @@
         <Documentation>w3, the weight of the curvature correction (paper: 0.01).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinimumSegmentAreaFraction" label="Minimum Segment Area Fraction" command="SetMinimumSegmentAreaFraction"
-                            number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+                            number_of_elements="1" default_values="0.005" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.5" />
         <Documentation>Segments below this fraction of their component's area are merged into a neighbour (0: off).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeConcavityThreshold" label="Merge Concavity Threshold" command="SetMergeConcavityThreshold"
-                            number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+                            number_of_elements="1" default_values="0.08" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="3.2" />
-        <Documentation>Beyond the paper: neighbouring segments whose shared boundary is less concave than this (radians) are merged (0: off).</Documentation>
+        <Documentation>Beyond the paper: the automatic count merges neighbouring segments whose shared boundary is less concave than this (radians; 0: off).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeNeckRatio" label="Merge Neck Ratio" command="SetMergeNeckRatio"
-                            number_of_elements="1" default_values="4.0" panel_visibility="advanced">
+                            number_of_elements="1" default_values="1.8" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1000" />
-        <Documentation>Beyond the paper: no merge across a boundary shorter than this times sqrt(area of the smaller segment), so that arms and legs stay parts (0: off).</Documentation>
+        <Documentation>Beyond the paper: a boundary shorter than this times sqrt(area of the smaller segment) merges last, so that arms and legs stay parts (0: off).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ConcaveCreaseFactor" label="Concave Crease Factor" command="SetConcaveCreaseFactor"
                             number_of_elements="1" default_values="0.0" panel_visibility="advanced">
@@ -486,6 +498,7 @@
         <Property name="CurvatureWeight" />
       </PropertyGroup>
       <PropertyGroup label="Clustering">
+        <Property name="NumberOfSegments" />
         <Property name="MinimumSegmentAreaFraction" />
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
@@ -540,6 +553,11 @@
         </Hints>
         <Documentation>Optional points (e.g. picked points); their nearest vertices become the seeds.</Documentation>
       </InputProperty>
+      <IntVectorProperty name="NumberOfSegments" label="Number Of Segments"
+                         command="SetNumberOfSegments" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>0: automatic. K: exactly K segments (one per connected component at least), cut from the merge hierarchy kept in the output (the slider goes to 100; the filter takes up to 10000). Changing only this re-executes at once: the curvature, geodesics, seeds and assignment of the last run are reused.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SeedIds" label="Seed Point Ids"
                          command="AddSeedId" clean_command="RemoveAllSeedIds"
                          repeat_command="1" number_of_elements_per_command="1"
@@ -565,6 +583,11 @@
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>Add the centre as a seed when it lies in a part of its own.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfSampleSeeds" label="Number Of Sample Seeds"
+                         command="SetNumberOfSampleSeeds" number_of_elements="1" default_values="32">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>Beyond the paper: farthest-point samples added after the paper's seeds (at most one per 40 faces), so that the segmentation starts from an over-segmentation that its merging reduces. 0: the paper's seeds only.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FeaturePointMode" label="Feature Point Mode"
                          command="SetFeaturePointMode" number_of_elements="1" default_values="1"
@@ -660,19 +683,19 @@
         <Documentation>w3, the weight of the curvature correction (paper: 0.01).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinimumSegmentAreaFraction" label="Minimum Segment Area Fraction" command="SetMinimumSegmentAreaFraction"
-                            number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+                            number_of_elements="1" default_values="0.005" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.5" />
         <Documentation>Segments below this fraction of their component's area are merged into a neighbour (0: off).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeConcavityThreshold" label="Merge Concavity Threshold" command="SetMergeConcavityThreshold"
-                            number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+                            number_of_elements="1" default_values="0.08" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="3.2" />
-        <Documentation>Beyond the paper: neighbouring segments whose shared boundary is less concave than this (radians) are merged (0: off).</Documentation>
+        <Documentation>Beyond the paper: the automatic count merges neighbouring segments whose shared boundary is less concave than this (radians; 0: off).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeNeckRatio" label="Merge Neck Ratio" command="SetMergeNeckRatio"
-                            number_of_elements="1" default_values="4.0" panel_visibility="advanced">
+                            number_of_elements="1" default_values="1.8" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1000" />
-        <Documentation>Beyond the paper: no merge across a boundary shorter than this times sqrt(area of the smaller segment), so that arms and legs stay parts (0: off).</Documentation>
+        <Documentation>Beyond the paper: a boundary shorter than this times sqrt(area of the smaller segment) merges last, so that arms and legs stay parts (0: off).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ConcaveCreaseFactor" label="Concave Crease Factor" command="SetConcaveCreaseFactor"
                             number_of_elements="1" default_values="0.0" panel_visibility="advanced">
@@ -681,12 +704,16 @@
       </DoubleVectorProperty>
       <OutputPort name="Segments" index="0" />
       <OutputPort name="Seeds" index="1" />
+      <PropertyGroup label="Segments">
+        <Property name="NumberOfSegments" />
+      </PropertyGroup>
       <PropertyGroup label="Seeds">
         <Property name="SeedIds" />
         <Property name="MaximumNumberOfSeeds" />
         <Property name="RadiusFactor" />
         <Property name="Radius" />
         <Property name="CentreRule" />
+        <Property name="NumberOfSampleSeeds" />
       </PropertyGroup>
       <PropertyGroup label="Feature Points and Curvature">
         <Property name="FeaturePointMode" />

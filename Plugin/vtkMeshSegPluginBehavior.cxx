@@ -48,7 +48,7 @@ const char* const CategoricalSettings = R"json({
 
 // Values of the SeedRole array (meshseg::SeedRole) and their names.
 const char* const SeedRoleAnnotations[] = { "0", "centre", "1", "basic", "2", "lucky", "3",
-  "user" };
+  "user", "4", "sample" };
 
 constexpr double SeedPointSize = 12.0;
 
@@ -148,9 +148,23 @@ void OnPropertyModified(vtkObject* caller, unsigned long, void*, void* callData)
     vtkSMPropertyHelper annotations(lut, "Annotations");
     if (annotations.GetNumberOfElements() == 0)
     {
-      for (unsigned int i = 0; i < 8; ++i)
+      for (unsigned int i = 0; i < sizeof(SeedRoleAnnotations) / sizeof(SeedRoleAnnotations[0]); ++i)
       {
         annotations.Set(i, SeedRoleAnnotations[i]);
+      }
+      // The paper's seeds in the qualitative preset's first colours, the
+      // many sample seeds in a light grey that does not hide them.
+      vtkSMPropertyHelper colors(lut, "IndexedColors");
+      if (colors.GetNumberOfElements() >= 12)
+      {
+        std::vector<double> rgb(colors.GetNumberOfElements());
+        for (unsigned int i = 0; i < rgb.size(); ++i)
+        {
+          rgb[i] = colors.GetAsDouble(i);
+        }
+        rgb.resize(15);
+        rgb[12] = rgb[13] = rgb[14] = 0.78;
+        colors.Set(rgb.data(), static_cast<unsigned int>(rgb.size()));
       }
       lut->UpdateVTKObjects();
     }

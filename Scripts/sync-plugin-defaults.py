@@ -20,7 +20,7 @@ text = open(path).read()
 out = []
 pos = 0
 changed = 0
-for proxy in re.finditer(r'<SourceProxy name="[^"]*"\s+class="(vtkMeshSeg\w+)".*?</SourceProxy>', text, re.S):
+for proxy in re.finditer(r'<SourceProxy name="[^"]*"[^>]*?\sclass="(vtkMeshSeg\w+)".*?</SourceProxy>', text, re.S):
     cls = getattr(meshseg, proxy.group(1), None)
     if cls is None:
         continue

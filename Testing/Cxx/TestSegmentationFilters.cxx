@@ -173,7 +173,7 @@ void TestSeedSelection()
     const vtkIdType id = static_cast<vtkIdType>(ids->GetTuple1(s));
     CHECK(seedId->GetValue(id) == s, "SeedId of seed " << s);
     const std::string r = roles->GetValue(s);
-    CHECK(r == "basic" || r == "lucky" || r == "centre", "role " << r);
+    CHECK(r == "basic" || r == "lucky" || r == "centre" || r == "sample", "role " << r);
   }
   vtkIdType marked = 0;
   for (vtkIdType i = 0; i < seedId->GetNumberOfTuples(); ++i)

@@ -18,6 +18,12 @@ if (MESHSEG_PVBATCH)
   set_tests_properties(MeshSegParaView-DisplayDefaults PROPERTIES
     LABELS "paraview"
     ENVIRONMENT "MESHSEG_PLUGIN=${MESHSEG_PLUGIN_FILE};MESHSEG_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../Data;${MESHSEG_PRELOAD_ENV}")
+  # The Number Of Segments slider: only the cut of the hierarchy runs again.
+  add_test(NAME MeshSegParaView-SegmentCountCache
+    COMMAND "${MESHSEG_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestSegmentCountCache.py")
+  set_tests_properties(MeshSegParaView-SegmentCountCache PROPERTIES
+    LABELS "paraview"
+    ENVIRONMENT "MESHSEG_PLUGIN=${MESHSEG_PLUGIN_FILE};MESHSEG_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../Data;${MESHSEG_PRELOAD_ENV}")
 endif ()
 
 # The ParaView GUI itself, under the X server of Scripts/test.sh (xvfb-run):

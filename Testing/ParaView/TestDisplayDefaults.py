@@ -44,7 +44,7 @@ def check_seeds(proxy, view, k):
     assert list(display.ColorArrayName) == ["POINTS", "SeedRole"], display.ColorArrayName
     lut = display.LookupTable
     assert lut.InterpretValuesAsCategories == 1
-    assert list(lut.Annotations) == ["0", "centre", "1", "basic", "2", "lucky", "3", "user"], list(lut.Annotations)
+    assert list(lut.Annotations) == ["0", "centre", "1", "basic", "2", "lucky", "3", "user", "4", "sample"], list(lut.Annotations)
     assert OutputPort(proxy, 1).GetDataInformation().GetNumberOfPoints() >= k  # noqa: F405
     return display
 
