@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// meshseg benchmark DATADIR [--out DIR] [--seed-limit auto|by-model|by-category]
+// meshseg benchmark DATADIR [--out DIR] [--segments auto|by-model|by-category]
+//                  [--seed-limit auto|by-model|by-category]
 //                  [--match-segeval] [--labels] [segment options]
 //
 // Runs the segmentation of `meshseg segment` on every model of a folder laid
@@ -14,7 +15,12 @@
 //   labels/<id>.seg       the predicted labels (with --labels)
 // Anchors, scored by the same code: each human segmentation against the other
 // humans of its model, one segment (every face label 0) and one segment per
-// face (face i label i). A progress line per model goes to standard error.
+// face (face i label i). Both protocols of the benchmark are scored from the
+// one run per model: the automatic count and k = the humans' most common
+// count for the model (the hierarchy cut again, without computing the stages
+// again); --segments chooses which one the labels, the contact sheet and the
+// main columns are (by-category: k = the category's count, scored as a
+// third). A progress line per model goes to standard error.
 #include "BenchmarkReport.h"
 #include "CommandLine.h"
 #include "Commands.h"
@@ -53,9 +59,31 @@ double Since(Clock::time_point start)
 
 /// Segments and scores one model, and renders its tile of the contact sheet
 /// into `tile` (left null, with a warning, when rendering fails).
-bool RunModel(const std::string& dataDir, const Options& opt, const std::string& seedLimit, bool quirks,
+/// The face labels of the filter's output at `count` segments (0:
+/// automatic), re-executing it; the segment count in `segments`.
+bool LabelsAt(vtkMeshSegPointGuidedSegmentation* filter, vtkPolyData* mesh, int count,
+  std::vector<int>& labels, long long& segments, std::string& error)
+{
+  filter->SetNumberOfSegments(count);
+  if (!RunAlgorithm(filter, error))
+  {
+    return false;
+  }
+  if (!FaceLabels(mesh, filter->GetOutput(), labels) ||
+    static_cast<vtkIdType>(labels.size()) != mesh->GetNumberOfCells())
+  {
+    error = "the segmentation gave no label per face";
+    return false;
+  }
+  segments = CountSegmentation(filter->GetOutput()).Segments;
+  return true;
+}
+
+bool RunModel(const std::string& dataDir, const Options& opt, const BenchmarkSettings& settings,
   const std::string& labelsDir, BenchmarkResult& r, vtkSmartPointer<vtkImageData>& tile, std::string& error)
 {
+  const std::string& seedLimit = settings.SeedLimit;
+  const bool quirks = settings.Quirks;
   const auto start = Clock::now();
   const bench::Model& m = r.Entry;
   auto mesh = ReadMesh(bench::MeshPath(dataDir, m.Id), error);
@@ -78,21 +106,42 @@ bool RunModel(const std::string& dataDir, const Options& opt, const std::string&
     filter->SetMaximumNumberOfSeeds(r.SeedLimit);
   }
   filter->SetInputData(mesh);
-  if (!RunAlgorithm(filter, error))
+  // The main protocol first: its run computes the stages, whose seconds are
+  // reported; the other protocols cut the same hierarchy again.
+  const int mainCount = settings.Segments == "by-model" ? m.ByModel
+    : settings.Segments == "by-category"              ? m.ByCategory
+                                                      : 0;
+  std::vector<int> labels, automaticLabels, byModelLabels;
+  long long segments = 0;
+  if (!LabelsAt(filter, mesh, mainCount, labels, segments, error))
   {
     return false;
   }
   vtkPolyData* result = filter->GetOutput();
-  std::vector<int> labels;
-  if (!FaceLabels(mesh, result, labels) || static_cast<vtkIdType>(labels.size()) != r.Faces)
-  {
-    error = "the segmentation gave no label per face";
-    return false;
-  }
   r.Counts = CountSegmentation(result);
   for (const auto& stage : StageSeconds(result))
   {
     r.Stages.push_back(stage);
+  }
+  r.Automatic.Requested = 0;
+  r.ByModelK.Requested = m.ByModel;
+  if (mainCount == 0)
+  {
+    automaticLabels = labels;
+    r.Automatic.Segments = segments;
+  }
+  else if (!LabelsAt(filter, mesh, 0, automaticLabels, r.Automatic.Segments, error))
+  {
+    return false;
+  }
+  if (mainCount == m.ByModel)
+  {
+    byModelLabels = labels;
+    r.ByModelK.Segments = segments;
+  }
+  else if (!LabelsAt(filter, mesh, m.ByModel, byModelLabels, r.ByModelK.Segments, error))
+  {
+    return false;
   }
 
   try
@@ -119,7 +168,11 @@ bool RunModel(const std::string& dataDir, const Options& opt, const std::string&
   try
   {
     const std::vector<std::vector<int>> truths = bench::ReadHumanSegmentations(dataDir, m, r.Faces);
-    const bench::ModelScores scores = bench::ScoreModel(CompareWith(metrics), labels, truths);
+    const bench::CompareFunction compare = CompareWith(metrics);
+    const bench::ModelScores scores = bench::ScoreModel(compare, labels, truths);
+    r.Automatic.Metrics = mainCount == 0 ? scores.Predicted : bench::ScoreAgainst(compare, automaticLabels, truths);
+    r.ByModelK.Metrics =
+      mainCount == m.ByModel ? scores.Predicted : bench::ScoreAgainst(compare, byModelLabels, truths);
     r.Predicted = scores.Predicted;
     r.OneSegment = scores.OneSegment;
     r.EveryFace = scores.EveryFace;
@@ -163,7 +216,8 @@ bool RunModel(const std::string& dataDir, const Options& opt, const std::string&
 }
 
 const char* Usage = "usage: meshseg benchmark DATADIR [--out DIR (default: benchmark)] "
-                    "[--seed-limit auto|by-model|by-category] "
+                    "[--segments auto|by-model|by-category] [--seed-limit auto|by-model|by-category] "
+                    "[--sample-seeds N] "
                     "[--match-segeval] [--labels] [--max-seeds N] [--radius-factor F | --radius R] "
                     "[--agd-sources M] [--agd-all] [--geodesic exact|heat|dijkstra] [--no-centre-rule] [--paper]";
 }
@@ -171,7 +225,7 @@ const char* Usage = "usage: meshseg benchmark DATADIR [--out DIR (default: bench
 int CmdBenchmark(const Args& args)
 {
   const auto start = Clock::now();
-  Options opt(args, JoinLists({ "--out", "--seed-limit" }, SegmentationValuedOptions()),
+  Options opt(args, JoinLists({ "--out", "--seed-limit", "--segments" }, SegmentationValuedOptions()),
     JoinLists({ "--match-segeval", "--labels" }, SegmentationFlagOptions()));
   if (!opt.Error.empty())
   {
@@ -192,6 +246,11 @@ int CmdBenchmark(const Args& args)
   if (settings.SeedLimit != "auto" && settings.SeedLimit != "by-model" && settings.SeedLimit != "by-category")
   {
     return Fail("--seed-limit must be auto, by-model or by-category, got '" + settings.SeedLimit + "'");
+  }
+  settings.Segments = opt.Get("--segments", "auto");
+  if (settings.Segments != "auto" && settings.Segments != "by-model" && settings.Segments != "by-category")
+  {
+    return Fail("--segments must be auto, by-model or by-category, got '" + settings.Segments + "'");
   }
   if (settings.SeedLimit != "auto" && opt.Has("--max-seeds"))
   {
@@ -248,7 +307,7 @@ int CmdBenchmark(const Args& args)
     r.Entry = models[i];
     vtkSmartPointer<vtkImageData> tile;
     error.clear();
-    r.Ok = RunModel(settings.DataDir, opt, settings.SeedLimit, settings.Quirks, labelsDir, r, tile, error);
+    r.Ok = RunModel(settings.DataDir, opt, settings, labelsDir, r, tile, error);
     char prefix[64];
     std::snprintf(prefix, sizeof(prefix), "[%*zu/%zu] ", static_cast<int>(std::to_string(models.size()).size()),
       i + 1, models.size());
@@ -270,9 +329,11 @@ int CmdBenchmark(const Args& args)
     }
     std::fprintf(stderr,
       "meshseg benchmark: %s%s %s: %lld faces, %lld seeds, %lld segments (humans %d), 1-RI %.3f "
-      "(humans %s), %.2f s segment, %.2f s metrics\n",
+      "(humans %s; automatic %.3f, k by model %.3f), %.2f s segment, %.2f s metrics\n",
       prefix, r.Entry.Id.c_str(), r.Entry.Category.c_str(), static_cast<long long>(r.Faces), r.Counts.Seeds,
-      r.Counts.Segments, r.Entry.ByModel, r.Predicted.RandIndexComplement, r.HumansDefined ? Fixed(r.Humans.RandIndexComplement).c_str() : "-",
+      r.Counts.Segments, r.Entry.ByModel, r.Predicted.RandIndexComplement,
+      r.HumansDefined ? Fixed(r.Humans.RandIndexComplement).c_str() : "-",
+      r.Automatic.Metrics.RandIndexComplement, r.ByModelK.Metrics.RandIndexComplement,
       r.Seconds - metricsSeconds, metricsSeconds);
   }
 

@@ -46,17 +46,23 @@ struct Means
 {
   int Models = 0;
   int HumanModels = 0; ///< models with two or more human segmentations
-  meshseg::SegmentationMetrics Predicted, Humans, OneSegment, EveryFace;
-  double Segments = 0, ByModel = 0;
+  meshseg::SegmentationMetrics Predicted, Humans, OneSegment, EveryFace, Automatic, ByModelK;
+  double Segments = 0, ByModel = 0, AutomaticSegments = 0, ByModelKSegments = 0;
+  int ExactK = 0; ///< models where the k by model run has exactly k segments
 };
 
 Means Average(const std::vector<const BenchmarkResult*>& results)
 {
-  std::vector<meshseg::SegmentationMetrics> p, h, o, e;
+  std::vector<meshseg::SegmentationMetrics> p, h, o, e, a, k;
   Means means;
   for (const BenchmarkResult* r : results)
   {
     p.push_back(r->Predicted);
+    a.push_back(r->Automatic.Metrics);
+    k.push_back(r->ByModelK.Metrics);
+    means.AutomaticSegments += static_cast<double>(r->Automatic.Segments) / results.size();
+    means.ByModelKSegments += static_cast<double>(r->ByModelK.Segments) / results.size();
+    means.ExactK += r->ByModelK.Segments == r->ByModelK.Requested ? 1 : 0;
     o.push_back(r->OneSegment);
     e.push_back(r->EveryFace);
     if (r->HumansDefined)
@@ -69,6 +75,8 @@ Means Average(const std::vector<const BenchmarkResult*>& results)
   means.Models = static_cast<int>(results.size());
   means.HumanModels = static_cast<int>(h.size());
   means.Predicted = meshseg::benchmark::MeanMetrics(p);
+  means.Automatic = meshseg::benchmark::MeanMetrics(a);
+  means.ByModelK = meshseg::benchmark::MeanMetrics(k);
   means.OneSegment = meshseg::benchmark::MeanMetrics(o);
   means.EveryFace = meshseg::benchmark::MeanMetrics(e);
   means.Humans = h.empty() ? meshseg::SegmentationMetrics() : meshseg::benchmark::MeanMetrics(h);
@@ -207,7 +215,8 @@ bool WriteCsv(const std::string& path, const std::vector<BenchmarkResult>& resul
     first = first ? first : (r.Ok ? &r : nullptr);
   }
   out << "id,category,faces,vertices,humans,seed_limit,candidates,seeds,segments,segments_by_model,"
-         "segments_by_category,CD,HD,Rm,Rf,RI,GCE,LCE,humans_RI,one_segment_RI,every_face_RI";
+         "segments_by_category,CD,HD,Rm,Rf,RI,GCE,LCE,humans_RI,one_segment_RI,every_face_RI,"
+         "segments_automatic,CD_automatic,RI_automatic,segments_k_by_model,CD_k_by_model,RI_k_by_model";
   for (const auto& stage : first ? first->Stages : std::vector<std::pair<std::string, double>>())
   {
     out << ",seconds_" << stage.first;
@@ -227,6 +236,11 @@ bool WriteCsv(const std::string& path, const std::vector<BenchmarkResult>& resul
         << "," << Fixed(v.Rm, 6) << "," << Fixed(v.Rf, 6) << "," << Fixed(v.RandIndexComplement, 6) << "," << Fixed(v.GCE, 6) << ","
         << Fixed(v.LCE, 6) << "," << (r.HumansDefined ? Fixed(r.Humans.RandIndexComplement, 6) : std::string()) << ","
         << Fixed(r.OneSegment.RandIndexComplement, 6) << "," << Fixed(r.EveryFace.RandIndexComplement, 6);
+    for (const ProtocolScore* p : { &r.Automatic, &r.ByModelK })
+    {
+      out << "," << p->Segments << "," << (p->Metrics.CDDefined ? Fixed(p->Metrics.CD, 6) : std::string()) << ","
+          << Fixed(p->Metrics.RandIndexComplement, 6);
+    }
     for (const auto& stage : r.Stages)
     {
       out << "," << Fixed(stage.second, 4);
@@ -268,6 +282,10 @@ bool WriteSummary(const std::string& path, const std::vector<BenchmarkResult>& r
              : s.SeedLimit == "by-category"
              ? "at most nSeg_ByCategory seeds, the humans' most common segment count in the category"
              : "fully automatic, the method picks the number of seeds")
+      << "). Segment count (the *meshseg* columns): **" << s.Segments << "** ("
+      << (s.Segments == "by-model"   ? "k = nSeg_ByModel, the humans' most common count for the model"
+           : s.Segments == "by-category" ? "k = nSeg_ByCategory, the humans' most common count in the category"
+                                         : "automatic")
       << "). Segment options: " << (s.SegmentOptions.empty() ? "the defaults" : "`" + s.SegmentOptions + "`")
       << ".\n\n"
       << "Metrics: "
@@ -282,8 +300,9 @@ bool WriteSummary(const std::string& path, const std::vector<BenchmarkResult>& r
          "its model, *one segment* = every face label 0, *every face* = face i label i.\n\n";
 
   out << "## 1 − Rand index per category\n\n"
-      << "| category | models | meshseg | humans | one segment | every face | segments (humans by model) |\n"
-      << "|---|---|---|---|---|---|---|\n";
+      << "| category | models | meshseg | automatic | k by model | humans | one segment | every face | segments "
+         "(humans by model) |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& c : categories)
   {
     std::vector<const BenchmarkResult*> in;
@@ -303,6 +322,7 @@ bool WriteSummary(const std::string& path, const std::vector<BenchmarkResult>& r
     }
     const Means m = Average(in);
     out << "| " << c << " | " << m.Models << " | " << Fixed(m.Predicted.RandIndexComplement) << " | "
+        << Fixed(m.Automatic.RandIndexComplement) << " | " << Fixed(m.ByModelK.RandIndexComplement) << " | "
         << (m.HumanModels > 0 ? Fixed(m.Humans.RandIndexComplement) : std::string("–")) << " | "
         << Fixed(m.OneSegment.RandIndexComplement) << " | " << Fixed(m.EveryFace.RandIndexComplement) << " | " << counts << " |\n";
   }
@@ -313,9 +333,21 @@ bool WriteSummary(const std::string& path, const std::vector<BenchmarkResult>& r
   }
   const Means all = Average(ok);
   out << "| **all** | " << all.Models << " | **" << Fixed(all.Predicted.RandIndexComplement) << "** | "
+      << Fixed(all.Automatic.RandIndexComplement) << " | " << Fixed(all.ByModelK.RandIndexComplement) << " | "
       << (all.HumanModels > 0 ? Fixed(all.Humans.RandIndexComplement) : std::string("–"))
       << " | " << Fixed(all.OneSegment.RandIndexComplement) << " | " << Fixed(all.EveryFace.RandIndexComplement) << " | mean "
       << Fixed(all.Segments, 1) << " (" << Fixed(all.ByModel, 1) << ") |\n\n";
+
+  out << "## Both protocols\n\n"
+      << "The benchmark's two ways of running a method, from the same run per model (the merge hierarchy cut "
+         "at either count): *automatic*, the method's own count, and *k by model*, exactly the humans' most "
+         "common count for the model (nSeg_ByModel; a model with more connected components than k gets one "
+         "segment per component).\n\n"
+      << "| protocol | 1 − RI | CD | segments (mean) | models with exactly k |\n|---|---|---|---|---|\n"
+      << "| automatic | " << Fixed(all.Automatic.RandIndexComplement) << " | " << CD(all.Automatic) << " | "
+      << Fixed(all.AutomaticSegments, 1) << " | – |\n"
+      << "| k by model | " << Fixed(all.ByModelK.RandIndexComplement) << " | " << CD(all.ByModelK) << " | "
+      << Fixed(all.ByModelKSegments, 1) << " (" << Fixed(all.ByModel, 1) << " requested) | " << all.ExactK << " of " << all.Models << " |\n\n";
 
   out << "## All metrics, mean over models\n\n"
       << "| | CD | HD | Rm | Rf | RI | GCE | LCE |\n|---|---|---|---|---|---|---|---|\n";

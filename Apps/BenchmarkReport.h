@@ -24,6 +24,15 @@ namespace meshsegapp
 /// Side of a contact sheet tile, in pixels.
 constexpr int BenchmarkTileSize = 128;
 
+/// One protocol of the benchmark on one model: a requested segment count
+/// (0: the method's own), what came out and its scores.
+struct ProtocolScore
+{
+  int Requested = 0;
+  long long Segments = 0;
+  meshseg::SegmentationMetrics Metrics;
+};
+
 /// What the benchmark measures on one model.
 struct BenchmarkResult
 {
@@ -38,6 +47,10 @@ struct BenchmarkResult
   /// Each the mean over the model's human segmentations (Scores.h).
   meshseg::SegmentationMetrics Predicted, Humans, OneSegment, EveryFace;
   bool HumansDefined = false; ///< false with a single human segmentation
+  /// Both protocols of the benchmark from the same run (the merge hierarchy
+  /// cut at the other count): the automatic count and k = nSeg_ByModel.
+  /// Predicted is one of them, or the by-category count's.
+  ProtocolScore Automatic, ByModelK;
 };
 
 /// How the benchmark was run, for the summary.
@@ -45,6 +58,7 @@ struct BenchmarkSettings
 {
   std::string DataDir;
   std::string SeedLimit;
+  std::string Segments = "auto"; ///< --segments: auto, by-model or by-category
   std::string SegmentOptions;
   bool Quirks = false;
   double WallSeconds = 0;

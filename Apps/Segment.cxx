@@ -40,14 +40,14 @@ double Since(Clock::time_point start)
 }
 
 const std::vector<std::string> ValuedOptions =
-  JoinLists({ "-o", "--output", "--labels" }, SegmentationValuedOptions());
+  JoinLists({ "-o", "--output", "--labels", "--segments" }, SegmentationValuedOptions());
 const std::vector<std::string> FlagOptions = JoinLists({ "--stats" }, SegmentationFlagOptions());
 }
 
 const std::vector<std::string>& SegmentationValuedOptions()
 {
   static const std::vector<std::string> names = { "--max-seeds", "--radius-factor", "--radius",
-    "--agd-sources", "--geodesic", "--seeds", "--threads" };
+    "--agd-sources", "--geodesic", "--seeds", "--threads", "--sample-seeds" };
   return names;
 }
 
@@ -78,6 +78,10 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
 {
   std::vector<long long> ints;
   double value = 0.0;
+  if (opt.Has("--paper"))
+  {
+    filter->SetToPaperLiteral(); // first, so that the options below refine it
+  }
   if (opt.Has("--max-seeds"))
   {
     if (!ParseIdList(opt.Get("--max-seeds"), ints) || ints.size() != 1 || ints[0] < 1 || ints[0] > 1000)
@@ -128,6 +132,15 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
     }
     filter->SetNumberOfThreads(static_cast<int>(ints[0]));
   }
+  if (opt.Has("--sample-seeds"))
+  {
+    if (!ParseIdList(opt.Get("--sample-seeds"), ints) || ints.size() != 1 || ints[0] < 0 || ints[0] > 1000)
+    {
+      error = "--sample-seeds must be an integer from 0 to 1000, got '" + opt.Get("--sample-seeds") + "'";
+      return false;
+    }
+    filter->SetNumberOfSampleSeeds(static_cast<int>(ints[0]));
+  }
   if (opt.Has("--agd-all"))
   {
     filter->SetFeaturePointModeToAll();
@@ -144,10 +157,6 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
   if (opt.Has("--no-centre-rule"))
   {
     filter->SetCentreRule(false);
-  }
-  if (opt.Has("--paper"))
-  {
-    filter->SetToPaperLiteral();
   }
   // Input cleaning (vtkMeshSegMeshAlgorithm): on by default.
   filter->SetMergeDuplicatePoints(!opt.Has("--no-merge-points"));
@@ -260,16 +269,27 @@ int Run(const Args& args, bool segment)
   {
     return Fail(segment ? "usage: meshseg segment INPUT [-o OUT.vtp] [--labels OUT.seg] [--max-seeds N] "
                           "[--radius-factor F | --radius R] [--agd-sources M] [--threads N] [--geodesic exact|heat|dijkstra] "
-                          "[--seeds ID,...] [--paper] [--no-merge-points] [--keep-degenerate-faces] "
+                          "[--sample-seeds N] [--segments K] [--seeds ID,...] [--paper] [--no-merge-points] [--keep-degenerate-faces] "
                           "[--no-triangulate] [--orient-faces] [--stats]"
                         : "usage: meshseg seeds INPUT [--max-seeds N] [--radius-factor F | --radius R] "
-                          "[--agd-sources M] [--geodesic exact|heat|dijkstra] -o OUT.vtp [--stats]");
+                          "[--sample-seeds N] [--agd-sources M] [--geodesic exact|heat|dijkstra] -o OUT.vtp [--stats]");
   }
   vtkNew<vtkMeshSegPointGuidedSegmentation> filter;
   std::string error;
   if (!ConfigureSegmentation(opt, filter, error))
   {
     return Fail(error);
+  }
+  if (opt.Has("--segments"))
+  {
+    std::vector<long long> k;
+    if (!segment || !ParseIdList(opt.Get("--segments"), k) || k.size() != 1 || k[0] < 0 || k[0] > 10000)
+    {
+      return Fail(segment ? "--segments must be an integer from 0 (automatic) to 10000, got '" +
+            opt.Get("--segments") + "'"
+                          : "--segments is an option of meshseg segment");
+    }
+    filter->SetNumberOfSegments(static_cast<int>(k[0]));
   }
   auto mesh = ReadMesh(opt.Positional[0], error);
   if (!mesh)

@@ -8,13 +8,18 @@
 //
 // Usage:
 //   MeshSegEvaluatePSB [--data DIR] [--ids 1,2,...] [--quiet]
-//                      [--max-seeds N] [--seed-radius R]
+//                      [--max-seeds N] [--seed-radius R] [--sample-seeds N]
 //                      [--subdivide K] [--config SPEC]...
 // DIR defaults to $MESHSEG_SHARED_DIR/data/psb (else ../shared/data/psb).
 // SPEC is "base[,key=value]...", base = default | paper, keys:
 //   path=sp|cw  length=printed|scaled  convexity=mean|si|dihedral
 //   w1c= w2c= (convex weights) w1v= w2v= (concave weights) w3=
 //   minarea= merge= neck= crease=
+//   samples=N  the paper's seeds and the first N sample seeds of the
+//              pipeline's (paper: 0; a prefix of the farthest-point order,
+//              exact on one-component meshes)
+//   k=model|category  NumberOfSegments from the manifest (the humans' most
+//              common count per model or per category)
 // Without --config, "default" and "paper" are evaluated. The first config
 // runs in the pipeline (its timing is the segmentation stage); the others
 // reuse the pipeline's curvature and seeds.
@@ -48,6 +53,8 @@ struct Config
 {
   std::string Spec;
   SegmentationOptions Options;
+  int SampleSeeds = -1; ///< -1: all of the pipeline's
+  std::string SegmentsFrom; ///< "", "model" or "category"
 };
 
 Config ParseConfig(const std::string& spec)
@@ -65,6 +72,7 @@ Config ParseConfig(const std::string& spec)
       if (tok == "paper")
       {
         c.Options = SegmentationOptions::PaperLiteral();
+        c.SampleSeeds = 0;
         continue;
       }
       if (tok == "default")
@@ -92,6 +100,18 @@ Config ParseConfig(const std::string& spec)
       o.Convexity = v == "mean" ? ConvexityTest::MeanCurvature
         : v == "si"             ? ConvexityTest::ShapeIndex
                                 : ConvexityTest::DihedralAngle;
+    }
+    else if (k == "samples")
+    {
+      c.SampleSeeds = std::stoi(v);
+    }
+    else if (k == "k")
+    {
+      if (v != "model" && v != "category")
+      {
+        throw std::runtime_error("k must be model or category: " + v);
+      }
+      c.SegmentsFrom = v;
     }
     else
     {
@@ -185,6 +205,10 @@ Arguments ParseArguments(int argc, char** argv)
     {
       a.Pipeline.Seeds.RadiusFactor = std::stod(next());
     }
+    else if (arg == "--sample-seeds")
+    {
+      a.Pipeline.Seeds.NumberOfSampleSeeds = std::stoi(next());
+    }
     else if (arg == "--subdivide")
     {
       a.Subdivide = std::stoi(next());
@@ -238,6 +262,8 @@ int main(int argc, char** argv)
   const size_t nc = configs.size();
   std::vector<std::vector<double>> score(nc, std::vector<double>(models.size(), 0.0));
   std::vector<std::vector<int>> nseg(nc, std::vector<int>(models.size(), 0));
+  std::vector<std::vector<double>> cd(nc, std::vector<double>(models.size(), 0.0));
+  std::vector<std::vector<int>> kMiss(nc, std::vector<int>(models.size(), 0));
   std::vector<double> tTopo(models.size()), tCurv(models.size()), tFeat(models.size()),
     tSeeds(models.size()), tSeg(models.size()), tTotal(models.size());
   std::vector<int> nSeeds(models.size()), nFaces(models.size());
@@ -285,12 +311,31 @@ int main(int argc, char** argv)
     const bench::CompareFunction compare = bench::CompareOn(evaluator);
     for (size_t ci = 0; ci < nc; ++ci)
     {
-      const SegmentationResult seg = ci == 0
-        ? pipe.Segmentation
-        : SegmentMesh(topo, mesh.V, pipe.Curvature, pipe.Seeds.Seeds, configs[ci].Options);
+      const Config& c = configs[ci];
+      std::vector<Index> seeds;
+      int samples = 0;
+      for (size_t s = 0; s < pipe.Seeds.Seeds.size(); ++s)
+      {
+        const bool sample = pipe.Seeds.Roles[s] == SeedRole::Sample;
+        if (!sample || c.SampleSeeds < 0 || samples++ < c.SampleSeeds)
+        {
+          seeds.push_back(pipe.Seeds.Seeds[s]);
+        }
+      }
+      SegmentationOptions o = c.Options;
+      o.NumberOfSegments = c.SegmentsFrom == "model" ? m.ByModel
+        : c.SegmentsFrom == "category"               ? m.ByCategory
+                                                     : o.NumberOfSegments;
+      const bool asPipeline = ci == 0 && seeds.size() == pipe.Seeds.Seeds.size() &&
+        o.NumberOfSegments == configs[0].Options.NumberOfSegments;
+      const SegmentationResult seg =
+        asPipeline ? pipe.Segmentation : SegmentMesh(topo, mesh.V, pipe.Curvature, seeds, o);
       const std::vector<int> labels(seg.FaceLabels.begin(), seg.FaceLabels.end());
-      score[ci][mi] = bench::ScoreAgainst(compare, labels, humans).RandIndexComplement;
+      const SegmentationMetrics metrics = bench::ScoreAgainst(compare, labels, humans);
+      score[ci][mi] = metrics.RandIndexComplement;
+      cd[ci][mi] = metrics.CDDefined ? metrics.CD : -1.0;
       nseg[ci][mi] = seg.NumberOfSegments;
+      kMiss[ci][mi] = o.NumberOfSegments > 0 && seg.NumberOfSegments != o.NumberOfSegments;
     }
   }
 
@@ -342,9 +387,35 @@ int main(int argc, char** argv)
     std::printf(" %5.3f", bench::MeanOver(score[ci], all));
   }
   std::printf("\n\nconfigs:\n");
+  // The models with ids 1-2 of their category (the first 38 of the data
+  // folder, on which the earlier defaults were chosen) and the others.
+  std::vector<std::size_t> first, others;
+  for (std::size_t mi = 0; mi < models.size(); ++mi)
+  {
+    const int within = (std::stoi(models[mi].Id) - 1) % 20 + 1;
+    (within <= 2 ? first : others).push_back(mi);
+  }
   for (size_t ci = 0; ci < nc; ++ci)
   {
-    std::printf("  c%zu = %-60s mean 1-RI %.4f\n", ci, configs[ci].Spec.c_str(), bench::MeanOver(score[ci], all));
+    std::vector<double> segs(nseg[ci].begin(), nseg[ci].end()), miss(kMiss[ci].begin(), kMiss[ci].end());
+    std::vector<std::size_t> cdDefined;
+    for (std::size_t mi = 0; mi < models.size(); ++mi)
+    {
+      if (cd[ci][mi] >= 0.0)
+      {
+        cdDefined.push_back(mi);
+      }
+    }
+    double worst = 0.0;
+    for (const auto& group : bench::GroupByCategory(categories))
+    {
+      worst = std::max(worst, bench::MeanOver(score[ci], group.second));
+    }
+    std::printf("  c%zu = %-48s 1-RI %.4f (ids 1-2: %.4f, others: %.4f) worst category %.3f "
+                "CD %.3f segments %.2f wrong k %d\n",
+      ci, configs[ci].Spec.c_str(), bench::MeanOver(score[ci], all), bench::MeanOver(score[ci], first),
+      bench::MeanOver(score[ci], others), worst, bench::MeanOver(cd[ci], cdDefined), bench::MeanOver(segs, all),
+      static_cast<int>(bench::MeanOver(miss, all) * models.size() + 0.5));
   }
   if (!models.empty())
   {

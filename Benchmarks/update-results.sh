@@ -4,8 +4,9 @@
 # (Benchmarks/write-report.py), the benchmark report:
 #   auto/      meshseg benchmark with its defaults (summary.md, models.csv,
 #              ri_by_category.png, seconds_by_faces.png, segmentations.png)
-#   by-model/  the same with --seed-limit by-model (summary.md, models.csv,
-#              ri_by_category.png)
+#   by-model/  the same with --segments by-model: the humans' most common
+#              count for each model, cut from the same hierarchy (summary.md,
+#              models.csv, ri_by_category.png, segmentations.png)
 #   paper/     the paper's literal method, --paper (summary.md, models.csv)
 # usage (from anywhere): bash Benchmarks/update-results.sh [BUILD_DIR [DATADIR]]
 # BUILD_DIR defaults to build/, DATADIR to ../shared/data/psb (both relative to
@@ -25,12 +26,12 @@ out=Benchmarks/results
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 run "$meshseg" benchmark "$data" --out "$scratch/auto"
-run "$meshseg" benchmark "$data" --out "$scratch/by-model" --seed-limit by-model
+run "$meshseg" benchmark "$data" --out "$scratch/by-model" --segments by-model
 run "$meshseg" benchmark "$data" --out "$scratch/paper" --paper
 rm -rf "$out"
 mkdir -p "$out/auto" "$out/by-model" "$out/paper"
 cp "$scratch"/auto/{summary.md,models.csv,ri_by_category.png,seconds_by_faces.png,segmentations.png} "$out/auto/"
-cp "$scratch"/by-model/{summary.md,models.csv,ri_by_category.png} "$out/by-model/"
+cp "$scratch"/by-model/{summary.md,models.csv,ri_by_category.png,segmentations.png} "$out/by-model/"
 cp "$scratch"/paper/{summary.md,models.csv} "$out/paper/"
 echo "update-results.sh: wrote $out" >&2
 python3 Benchmarks/write-report.py "$out" Documentation/Benchmark.md

@@ -5,7 +5,7 @@ Benchmarks/results/ (update-results.sh calls it after the three runs).
 
 The part between the markers <!-- begin generated --> and
 <!-- end generated --> is replaced: the per-category 1 - Rand index of the
-three runs (auto, by-model, paper) with the anchors, the split between the
+three runs (auto, k by model, paper) with the anchors, the split between the
 models the defaults were first chosen on (ids 1-2 of each category) and the
 others, and the all-metrics table and times of the automatic run, copied from
 its summary.md.
@@ -51,7 +51,7 @@ def anchor(column, ids):
 
 
 out = []
-out.append("| category | models | auto | by-model | paper literal | humans | one segment | every face "
+out.append("| category | models | auto | k by model | paper literal | humans | one segment | every face "
            "| segments, auto (humans' most common) |")
 out.append("|---|---|---|---|---|---|---|---|---|")
 for c in categories:
@@ -73,12 +73,24 @@ out.append("")
 out.append("Means over the %d models with ids 1-2 of each category (those the defaults were first "
            "chosen on) and over the %d others:" % (len(first), len(rest)))
 out.append("")
-out.append("| models | auto | by-model | paper literal | humans |")
+out.append("| models | auto | k by model | paper literal | humans |")
 out.append("|---|---|---|---|---|")
 for name, group in (("ids 1-2", first), ("ids 5-8", rest)):
     out.append("| %s (%d) | %.3f | %.3f | %.3f | %.3f |" % (
         name, len(group), ri("auto", group), ri("by-model", group), ri("paper", group),
         anchor("humans_RI", group)))
+
+def cd(run, ids):
+    return mean(float(by_id[run][i]["CD"]) for i in ids if i in by_id[run])
+
+
+out.append("")
+out.append("Cut discrepancy (CD), mean over the models: auto %.3f, k by model %.3f, paper literal %.3f; "
+           "wrong segment count with k by model (more components than k aside): %d of %d." % (
+               cd("auto", ids), cd("by-model", ids), cd("paper", ids),
+               sum(1 for i in ids if by_id["by-model"][i]["segments"] != by_id["by-model"][i]["segments_by_model"]
+                   and int(by_id["by-model"][i]["segments"]) < int(by_id["by-model"][i]["segments_by_model"])),
+               len(ids)))
 
 with open(os.path.join(results, "auto", "summary.md")) as f:
     summary = f.read()

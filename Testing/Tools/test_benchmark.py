@@ -222,9 +222,30 @@ if sheet:
         tile = set(p for row in sheet[2] for p in row[k * 128:(k + 1) * 128])
         check(len(tile) > 10, "tile %d of the contact sheet is drawn (%d colours)" % (k, len(tile)))
 
-# Seed limit from the humans' segment counts, and --match-segeval.
+# Both protocols from one run: the automatic count and k by model.
+auto_rows = {r["id"]: r for r in rows}
+for r in rows:
+    check(r["RI_automatic"] == r["RI"] and r["segments_automatic"] == r["segments"],
+          "model %s: the automatic columns are the main ones of an automatic run" % r["id"])
+    check(r["segments_k_by_model"] == r["segments_by_model"],
+          "model %s: k by model gives exactly %s segments (%s)" % (r["id"], r["segments_by_model"], r["segments_k_by_model"]))
+for text in ("## Both protocols", "| automatic |", "| k by model |", "Segment count (the *meshseg* columns): **auto**"):
+    check(text in summary, "summary.md has '%s'" % text)
+out = os.path.join(tmp, "segments-by-model")
+k_rows = run_benchmark(out, "--segments", "by-model")
+for r in k_rows:
+    a = auto_rows.get(r["id"])
+    check(r["segments"] == r["segments_by_model"] and r["RI"] == r["RI_k_by_model"],
+          "--segments by-model: model %s has %s segments and its main columns are k by model's" % (r["id"], r["segments_by_model"]))
+    check(a is not None and a["RI_automatic"] == r["RI_automatic"] and a["RI_k_by_model"] == r["RI_k_by_model"],
+          "--segments by-model: model %s scores both protocols as the automatic run does" % r["id"])
+summary = open(os.path.join(out, "summary.md")).read() if os.path.exists(os.path.join(out, "summary.md")) else ""
+check("Segment count (the *meshseg* columns): **by-model**" in summary, "the summary names the segment count")
+
+# Seed limit from the humans' segment counts (a budget of the paper's seeds;
+# no sample seeds here, to count them), and --match-segeval.
 out = os.path.join(tmp, "by-model")
-rows = run_benchmark(out, "--seed-limit", "by-model", "--match-segeval")
+rows = run_benchmark(out, "--seed-limit", "by-model", "--match-segeval", "--sample-seeds", "0")
 for r in rows:
     check(r["seed_limit"] == r["segments_by_model"] and int(r["seeds"]) <= int(r["segments_by_model"]),
           "by-model: model %s has at most %s seeds (%s)" % (r["id"], r["segments_by_model"], r["seeds"]))
@@ -237,6 +258,7 @@ check("Seed limit: **by-model**" in summary and "--match-segeval" in summary, "t
 # Errors.
 for bad_args, what in (((tmp,), "a folder without manifest.tsv"),
                        ((data, "--seed-limit", "some"), "--seed-limit some"),
+                       ((data, "--segments", "7"), "--segments 7"),
                        ((data, "--seed-limit", "by-model", "--max-seeds", "3"), "--max-seeds with --seed-limit by-model"),
                        ((data, "--seeds", "1,2"), "--seeds"),
                        ((data, "--radius-factor", "7"), "--radius-factor 7")):

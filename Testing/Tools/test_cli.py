@@ -123,8 +123,27 @@ check(len(runs) == 3 and runs[0] == runs[1] == runs[2], "the labels do not depen
 if os.path.exists(seg_labels) and runs:
     with open(seg_labels) as f:
         check(f.read() == runs[0], "two runs give the same labels")
-rc, out, err = run("seeds", os.path.join(data, "animal.off"), "-o", os.path.join(tmp, "seeds.vtp"), "--stats", "--max-seeds", "3")
-check(rc == 0 and json.loads(out)["seeds"] <= 3, "seeds --max-seeds 3 gives at most 3 seeds")
+# --max-seeds is the budget of the paper's seeds; the sample seeds come on top.
+rc, out, err = run("seeds", os.path.join(data, "animal.off"), "-o", os.path.join(tmp, "seeds.vtp"), "--stats",
+                   "--max-seeds", "3", "--sample-seeds", "0")
+check(rc == 0 and json.loads(out)["seeds"] <= 3, "seeds --max-seeds 3 --sample-seeds 0 gives at most 3 seeds")
+paper_seeds = json.loads(out)["seeds"] if rc == 0 else -1
+rc, out, err = run("seeds", os.path.join(data, "animal.off"), "-o", os.path.join(tmp, "seeds.vtp"), "--stats",
+                   "--max-seeds", "3", "--sample-seeds", "5")
+check(rc == 0 and json.loads(out)["seeds"] == paper_seeds + 5, "--sample-seeds 5 adds 5 seeds")
+# --segments K: exactly K segments (the animal is one piece), from one hierarchy.
+for k in (1, 2, 7, 12):
+    rc, out, err = run("segment", os.path.join(data, "animal.off"), "--stats", "--segments", str(k))
+    check(rc == 0 and json.loads(out)["segments"] == k, "segment --segments %d gives %d segments %s" % (k, k, err.strip()))
+rc, out, err = run("segment", os.path.join(data, "animal.off"), "--stats", "--segments", "0")
+check(rc == 0 and json.loads(out)["segments"] >= 2, "segment --segments 0 is the automatic count")
+for bad in ("-1", "x", "10001"):
+    rc, out, err = run("segment", os.path.join(data, "animal.off"), "--stats", "--segments", bad)
+    check(rc != 0 and "--segments" in err, "segment refuses --segments " + bad)
+rc, out, err = run("seeds", os.path.join(data, "animal.off"), "-o", os.path.join(tmp, "seeds.vtp"), "--segments", "3")
+check(rc != 0 and "--segments" in err, "seeds refuses --segments")
+rc, out, err = run("segment", os.path.join(data, "animal.off"), "--stats", "--sample-seeds", "1001")
+check(rc != 0 and "--sample-seeds" in err, "segment refuses --sample-seeds 1001")
 for bad_args, what in (((os.path.join(data, "animal.off"), "--labels", os.path.join(tmp, "x.seg"), "--max-seeds", "0"), "--max-seeds 0"),
                        ((os.path.join(data, "animal.off"), "--labels", os.path.join(tmp, "x.seg"), "--radius-factor", "nan"), "--radius-factor nan"),
                        ((os.path.join(data, "animal.off"), "--labels", os.path.join(tmp, "x.seg"), "--seeds", "99999999"), "a seed out of range"),
