@@ -16,6 +16,13 @@ target_link_libraries(MeshSegBenchGeometry PRIVATE
   MeshSeg::Filters MeshSegCore VTK::FiltersModeling VTK::CommonDataModel benchmark::benchmark)
 target_compile_definitions(MeshSegBenchGeometry PRIVATE "MESHSEG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
+# The one-shot filter re-executed for a new NumberOfSegments only (the
+# ParaView slider): the cut of the cached hierarchy, against a full run.
+add_executable(MeshSegBenchSegmentCount BenchSegmentCount.cxx)
+target_link_libraries(MeshSegBenchSegmentCount PRIVATE
+  MeshSeg::Filters VTK::FiltersModeling VTK::CommonDataModel benchmark::benchmark)
+target_compile_definitions(MeshSegBenchSegmentCount PRIVATE "MESHSEG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+
 # Measurement programs (plain main): MeasureSeeds (seed counts, Sampled vs
 # All, Heat vs Exact), EvaluatePSB (the core pipeline's 1 - Rand index on
 # the benchmark subset, per category, several configurations) and
