@@ -7,6 +7,7 @@ if (NOT TARGET Eigen3::Eigen)
 endif ()
 
 set(meshseg_core_sources
+  BoundaryRefinement.cxx
   Clean.cxx
   ConnectedSegments.cxx
   Curvature.cxx
@@ -19,6 +20,7 @@ set(meshseg_core_sources
   HeatGeodesic.cxx
   IntrinsicDelaunay.cxx
   LongEdgeRefinement.cxx
+  MaxFlow.cxx
   Pipeline.cxx
   RegionGraph.cxx
   SampleSeeds.cxx

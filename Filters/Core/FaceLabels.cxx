@@ -47,9 +47,8 @@ std::vector<Index> MajorityLabels(
   return flab;
 }
 
-/// Each label keeps its face piece of largest area (ties: smallest face id);
-/// other pieces join the neighbouring face piece sharing the longest edge
-/// length.
+} // namespace
+
 void ConnectFaceSegments(const TriMeshTopology& topo, Index nlabels, std::vector<Index>& flab)
 {
   const Index nf = topo.NumFaces();
@@ -121,10 +120,6 @@ void ConnectFaceSegments(const TriMeshTopology& topo, Index nlabels, std::vector
   }
 }
 
-/// A (non-isolated) vertex whose label appears on none of its faces takes
-/// the label of the largest incident face area (ties: smaller label). This
-/// happens only around face pieces moved by ConnectFaceSegments or segments
-/// that got no face by the majority.
 void MatchVertexLabels(
   const TriMeshTopology& topo, const std::vector<Index>& flab, std::vector<Index>& vlab)
 {
@@ -173,8 +168,6 @@ void MatchVertexLabels(
     vlab[v] = best.first;
   }
 }
-
-} // namespace
 
 SegmentLabels LabelFaces(const TriMeshTopology& topo, const VertexSegments& segments,
   const std::vector<double>& cost)

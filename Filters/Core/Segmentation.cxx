@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshseg/Segmentation.h"
 
+#include "meshseg/BoundaryRefinement.h"
+#include "meshseg/ConnectedSegments.h"
 #include "meshseg/EdgeCost.h"
 #include "meshseg/FaceLabels.h"
-#include "meshseg/ConnectedSegments.h"
-#include "meshseg/SegmentHierarchy.h"
 #include "meshseg/SegmentAssignment.h"
+#include "meshseg/SegmentHierarchy.h"
 
 #include <cmath>
+#include <numeric>
 #include <string>
 #include <utility>
 
@@ -27,6 +29,7 @@ SegmentationOptions SegmentationOptions::PaperLiteral()
   o.CurvatureWeight = 0.01;
   o.ConcaveCreaseFactor = 0.0;
   o.MergeConcavityThreshold = 0.0;
+  o.BoundaryRefinementRings = 0;
   return o;
 }
 
@@ -95,6 +98,11 @@ void CheckInput(const TriMeshTopology& topo, const Points& V, const CurvatureRes
   CheckWeight(options.ConcaveCreaseFactor, "ConcaveCreaseFactor");
   CheckWeight(options.MergeNeckRatio, "MergeNeckRatio");
   CheckWeight(options.MergeConcavityThreshold, "MergeConcavityThreshold");
+  if (options.BoundaryRefinementRings < 0 || options.BoundaryRefinementRings > 100)
+  {
+    throw Error("SegmentMesh: BoundaryRefinementRings must be in [0, 100] (got " +
+      std::to_string(options.BoundaryRefinementRings) + ")");
+  }
   if (options.NumberOfSegments < 0)
   {
     throw Error("SegmentMesh: NumberOfSegments must be >= 0 (got " +
@@ -142,6 +150,8 @@ SegmentationResult SegmentMesh(const TriMeshTopology& topo, const Points& V,
     result.FineSegmentSeed.push_back(i >= 0 ? seeds[i] : -1);
   }
   CutSegmentation(result, seeds, options.NumberOfSegments);
+  RefineSegmentation(topo, V, result, options.BoundaryRefinementRings,
+    options.NumberOfSegments == 0 ? options.MinimumSegmentAreaFraction : 0.0);
   ReportProgress(progress, 1.0);
   return result;
 }
@@ -165,6 +175,36 @@ void CutSegmentation(SegmentationResult& result, const std::vector<Index>& seeds
   {
     result.SegmentSeed.push_back(i >= 0 ? seeds[i] : -1);
   }
+}
+
+void RefineSegmentation(const TriMeshTopology& topo, const Points& V, SegmentationResult& result, int rings,
+  double absorbBelow)
+{
+  if (rings < 0)
+  {
+    throw Error("RefineSegmentation: the number of rings must be >= 0 (got " + std::to_string(rings) + ")");
+  }
+  if (rings == 0)
+  {
+    return;
+  }
+  // SeedIndex here: each segment's label before, to follow the absorption.
+  SegmentLabels labels{ std::move(result.VertexLabels), std::move(result.FaceLabels), {} };
+  labels.SeedIndex.resize(static_cast<size_t>(result.NumberOfSegments));
+  std::iota(labels.SeedIndex.begin(), labels.SeedIndex.end(), Index(0));
+  RefineBoundaries(topo, V, labels, rings);
+  if (AbsorbSmallSegments(topo, labels, absorbBelow) > 0)
+  {
+    std::vector<Index> seeds;
+    for (Index before : labels.SeedIndex)
+    {
+      seeds.push_back(result.SegmentSeed[before]);
+    }
+    result.SegmentSeed = std::move(seeds);
+    result.NumberOfSegments = static_cast<Index>(labels.SeedIndex.size());
+  }
+  result.VertexLabels = std::move(labels.VertexLabels);
+  result.FaceLabels = std::move(labels.FaceLabels);
 }
 
 } // namespace meshseg

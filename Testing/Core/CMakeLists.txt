@@ -3,6 +3,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(meshseg_core_tests
+  TestBoundaryRefinement
   TestClean
   TestCurvature
   TestFeaturePoints

@@ -121,6 +121,7 @@ Scores Segment(const Mesh& m, const std::vector<int>& truth, int parts, const st
   s.Automatic = RandError(m, r.Segmentation.FaceLabels, truth);
   s.AutomaticDistinct = PartsInDistinctSegments(r.Segmentation.FaceLabels, truth);
   CutSegmentation(r.Segmentation, r.Seeds.Seeds, parts);
+  RefineSegmentation(TriMeshTopology(m.V, m.F), m.V, r.Segmentation, SegmentationOptions().BoundaryRefinementRings, 0.0);
   EXPECT_EQ(r.Segmentation.NumberOfSegments, parts) << what;
   s.WithCount = RandError(m, r.Segmentation.FaceLabels, truth);
   s.WithCountDistinct = PartsInDistinctSegments(r.Segmentation.FaceLabels, truth);
@@ -143,17 +144,23 @@ std::vector<int> SphereWithArmsTruth(const ArmShape& a)
 
 } // namespace
 
-// What holds today: each known part is a segment of its own, and a sphere
-// with k arms comes out in its k + 1 parts without being told k.
-
-TEST(KnownParts, ToyAnimalPartsAreSegments)
+// The toy animal in its seven parts (head with neck, body, tail, four
+// legs), automatically and asked for 7.
+TEST(KnownParts, ToyAnimalSevenParts)
 {
   Mesh m;
   ASSERT_TRUE(LoadOFF(RepositoryDataFile("animal.off"), m));
   const Scores s = Segment(m, TruthLabels(m, AnimalParts), 7, "toy animal");
+  EXPECT_EQ(s.AutomaticSegments, 7);
   EXPECT_TRUE(s.AutomaticDistinct);
   EXPECT_TRUE(s.WithCountDistinct);
+  EXPECT_LE(s.Automatic, 0.05);
+  EXPECT_LE(s.WithCount, 0.05);
 }
+
+// What holds for the others today: the cup asked for 2 is body and handle,
+// and a sphere with k arms comes out in its k + 1 parts without being told
+// k.
 
 TEST(KnownParts, CupWithCountIsBodyAndHandle)
 {
@@ -176,22 +183,9 @@ TEST(KnownParts, SphereWithArmsCountsItsParts)
 }
 
 // The bars of the quality issue that are not met yet (run them with
-// --gtest_also_run_disabled_tests): the toy animal automatically in exactly
-// its 7 parts under 0.05 (today 8: the neck is a segment of its own, and
-// the tail's segment takes a cap of the body), the cup automatically in 2
-// (today its floor, a fan of long thin triangles, comes apart in pieces),
-// and every sphere with arms under 0.05 (5 arms: 0.107, boundaries off the
-// junctions).
-
-TEST(KnownParts, DISABLED_ToyAnimalSevenPartsUnderBar)
-{
-  Mesh m;
-  ASSERT_TRUE(LoadOFF(RepositoryDataFile("animal.off"), m));
-  const Scores s = Segment(m, TruthLabels(m, AnimalParts), 7, "toy animal");
-  EXPECT_EQ(s.AutomaticSegments, 7);
-  EXPECT_LE(s.Automatic, 0.05);
-  EXPECT_LE(s.WithCount, 0.05);
-}
+// --gtest_also_run_disabled_tests): the cup automatically in 2 (today its
+// floor, a fan of long thin triangles, comes apart in pieces), and every
+// sphere with arms under 0.05 (5 arms: 0.077).
 
 TEST(KnownParts, DISABLED_CupAutomaticBodyAndHandle)
 {

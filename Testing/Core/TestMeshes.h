@@ -657,6 +657,89 @@ inline ArmShape SphereWithArms(int k, int level = 4, bool planar = false)
   return s;
 }
 
+/// Two tubes meeting at a mitre, each closed by a fan: the crease of the
+/// bend lies on mesh edges (the mitre ring, shared by both tubes).
+struct Elbow
+{
+  Mesh M;
+  std::vector<char> OnMitre; ///< per vertex: on the mitre ring
+  Eigen::Vector3d MitreNormal;
+};
+
+/**
+ * A tube of radius r along +x up to the mitre at the origin (length len1
+ * before it) and one of length len2 after it, turned by `turn` radians in
+ * the xy plane; nPhi vertices a ring, rings `spacing` apart.
+ */
+inline Elbow MitredElbow(double r = 0.3, double len1 = 1.5, double len2 = 1.0, double turn = 1.2, int nPhi = 48)
+{
+  Elbow out;
+  const double spacing = 2.0 * kPi * r / nPhi;
+  const Eigen::Vector3d d1(1, 0, 0), d2(std::cos(turn), std::sin(turn), 0);
+  out.MitreNormal = (d1 + d2).normalized();
+  const Eigen::Vector3d& pn = out.MitreNormal;
+  // A ring of the first tube, `back` before the mitre; the second tube's
+  // rings are its mirror images in the mitre plane.
+  const auto ring = [&](double back, bool second) {
+    std::vector<Eigen::Vector3d> R;
+    for (int k = 0; k < nPhi; ++k)
+    {
+      const double phi = 2.0 * kPi * k / nPhi;
+      const Eigen::Vector3d off(0, r * std::cos(phi), r * std::sin(phi));
+      Eigen::Vector3d p = (-off.dot(pn) / d1.dot(pn) - back) * d1 + off;
+      R.push_back(second ? Eigen::Vector3d(p - 2.0 * p.dot(pn) * pn) : p);
+    }
+    return R;
+  };
+  std::vector<std::vector<Eigen::Vector3d>> rings;
+  const int n1 = static_cast<int>(len1 / spacing), n2 = static_cast<int>(len2 / spacing);
+  for (int i = n1; i >= 0; --i)
+  {
+    rings.push_back(ring(i * spacing, false));
+  }
+  const int mitre = n1;
+  for (int i = 1; i <= n2; ++i)
+  {
+    rings.push_back(ring(i * spacing, true));
+  }
+  std::vector<Eigen::Vector3d> P;
+  std::vector<Eigen::Vector3i> T;
+  for (const auto& R : rings)
+  {
+    P.insert(P.end(), R.begin(), R.end());
+  }
+  out.OnMitre.assign(P.size() + 2, 0);
+  for (int k = 0; k < nPhi; ++k)
+  {
+    out.OnMitre[mitre * nPhi + k] = 1;
+  }
+  for (int i = 0; i + 1 < static_cast<int>(rings.size()); ++i)
+  {
+    for (int k = 0; k < nPhi; ++k)
+    {
+      const int a = i * nPhi + k, b = i * nPhi + (k + 1) % nPhi, c = a + nPhi, d = b + nPhi;
+      T.push_back({ a, c, b });
+      T.push_back({ b, c, d });
+    }
+  }
+  Eigen::Vector3d c0 = Eigen::Vector3d::Zero(), c1 = Eigen::Vector3d::Zero();
+  for (int k = 0; k < nPhi; ++k)
+  {
+    c0 += rings.front()[k];
+    c1 += rings.back()[k];
+  }
+  const int i0 = static_cast<int>(P.size()), i1 = i0 + 1, last = (static_cast<int>(rings.size()) - 1) * nPhi;
+  P.push_back(c0 / nPhi);
+  P.push_back(c1 / nPhi);
+  for (int k = 0; k < nPhi; ++k)
+  {
+    T.push_back({ i0, k, (k + 1) % nPhi });
+    T.push_back({ i1, last + (k + 1) % nPhi, last + k });
+  }
+  out.M = MakeMesh(P, T);
+  return out;
+}
+
 /// Signed distance function (negative inside).
 using Sdf = std::function<double(const Eigen::Vector3d&)>;
 

@@ -105,8 +105,9 @@ bool SamePartition(const std::vector<Index>& a, const std::vector<Index>& b)
 }
 
 /// For K = 1..12 on `m`: exactly max(K, components) segments (as long as
-/// the fine segments suffice), each face-connected, and the hierarchy's
-/// first merges reproduce the labels.
+/// the fine segments suffice), each face-connected, before and after the
+/// boundary refinement; the hierarchy's first merges reproduce the
+/// unrefined labels, and CutSegmentation (then RefineSegmentation) both.
 void CheckExactCounts(const Mesh& m, const std::string& what)
 {
   const PipelineResult p = RunPipeline(m.V, m.F);
@@ -115,34 +116,48 @@ void CheckExactCounts(const Mesh& m, const std::string& what)
   const Index fine = static_cast<Index>(p.Segmentation.Fine.SeedIndex.size());
   ASSERT_GE(fine, 12) << what << ": the seeds grow at least 12 fine segments";
   ASSERT_EQ(static_cast<Index>(p.Segmentation.Merges.size()), fine - components) << what;
+  const int rings = SegmentationOptions().BoundaryRefinementRings;
+  ASSERT_GT(rings, 0);
   for (int k = 1; k <= 12; ++k)
   {
     SegmentationOptions o;
     o.NumberOfSegments = k;
+    SegmentationOptions unrefinedOptions = o;
+    unrefinedOptions.BoundaryRefinementRings = 0;
     const SegmentationResult r = SegmentMesh(topo, m.V, p.Curvature, p.Seeds.Seeds, o);
+    const SegmentationResult r0 = SegmentMesh(topo, m.V, p.Curvature, p.Seeds.Seeds, unrefinedOptions);
     const Index expected = std::max<Index>(k, components);
-    EXPECT_EQ(r.NumberOfSegments, expected) << what << ", K = " << k;
-    std::set<Index> used(r.FaceLabels.begin(), r.FaceLabels.end());
-    EXPECT_EQ(static_cast<Index>(used.size()), expected) << what << ", K = " << k;
-    for (const auto& pieces : PiecesPerLabel(topo, r.FaceLabels))
+    for (const SegmentationResult* x : { &r, &r0 })
     {
-      EXPECT_EQ(pieces.second, 1) << what << ", K = " << k << ": segment " << pieces.first << " is in pieces";
+      const char* which = x == &r ? " (refined)" : " (unrefined)";
+      EXPECT_EQ(x->NumberOfSegments, expected) << what << ", K = " << k << which;
+      std::set<Index> used(x->FaceLabels.begin(), x->FaceLabels.end());
+      EXPECT_EQ(static_cast<Index>(used.size()), expected) << what << ", K = " << k << which;
+      for (const auto& pieces : PiecesPerLabel(topo, x->FaceLabels))
+      {
+        EXPECT_EQ(pieces.second, 1) << what << ", K = " << k << which << ": segment " << pieces.first
+                                    << " is in pieces";
+      }
     }
     // The hierarchy in the automatic result gives this count's labels.
-    EXPECT_TRUE(SamePartition(JoinedByMerges(p.Segmentation, fine - expected), r.FaceLabels))
+    EXPECT_TRUE(SamePartition(JoinedByMerges(p.Segmentation, fine - expected), r0.FaceLabels))
       << what << ", K = " << k;
     // And CutSegmentation gets them from the automatic result without
-    // segmenting again.
+    // segmenting again; RefineSegmentation then the refined ones.
     SegmentationResult recut = p.Segmentation;
     CutSegmentation(recut, p.Seeds.Seeds, k);
+    EXPECT_EQ(recut.FaceLabels, r0.FaceLabels) << what << ", K = " << k;
+    EXPECT_EQ(recut.VertexLabels, r0.VertexLabels) << what << ", K = " << k;
+    EXPECT_EQ(recut.SegmentSeed, r0.SegmentSeed) << what << ", K = " << k;
+    RefineSegmentation(topo, m.V, recut, rings, 0.0);
     EXPECT_EQ(recut.FaceLabels, r.FaceLabels) << what << ", K = " << k;
     EXPECT_EQ(recut.VertexLabels, r.VertexLabels) << what << ", K = " << k;
-    EXPECT_EQ(recut.SegmentSeed, r.SegmentSeed) << what << ", K = " << k;
   }
   // Back to the automatic cut.
   SegmentationResult again = p.Segmentation;
   CutSegmentation(again, p.Seeds.Seeds, 3);
   CutSegmentation(again, p.Seeds.Seeds, 0);
+  RefineSegmentation(topo, m.V, again, rings, SegmentationOptions().MinimumSegmentAreaFraction);
   EXPECT_EQ(again.FaceLabels, p.Segmentation.FaceLabels) << what;
   EXPECT_EQ(again.MergesUsed, p.Segmentation.AutomaticMerges) << what;
   EXPECT_THROW(CutSegmentation(again, p.Seeds.Seeds, -1), Error);

@@ -34,6 +34,17 @@ namespace meshseg
 SegmentLabels LabelFaces(const TriMeshTopology& topo, const VertexSegments& segments,
   const std::vector<double>& cost);
 
+/// Each of the `nlabels` labels of `flab` keeps its face-connected piece of
+/// largest area (ties: smallest face id); the other pieces join the
+/// neighbouring piece sharing the longest edge length.
+void ConnectFaceSegments(const TriMeshTopology& topo, Index nlabels, std::vector<Index>& flab);
+
+/// A (non-isolated) vertex whose label `vlab` appears on none of its faces
+/// takes the label of the largest incident face area (ties: smaller label):
+/// around face pieces ConnectFaceSegments moved, segments that got no face
+/// by the majority, and faces a boundary refinement relabelled.
+void MatchVertexLabels(const TriMeshTopology& topo, const std::vector<Index>& flab, std::vector<Index>& vlab);
+
 } // namespace meshseg
 
 #endif

@@ -222,6 +222,16 @@ struct SegmentationOptions
    * Documentation/PaperMapping.md).
    */
   double MergeNeckRatio = 1.8;
+  /**
+   * Boundary refinement (BoundaryRefinement.h): each boundary between two
+   * segments moves to the minimum cut, by length and concave crease, of
+   * the faces within this many face rings of it. 0 disables it (paper);
+   * at most 100. Default 4: on the 114 benchmark models 1 - RI 0.118
+   * against 0.124 without (0.117 against 0.122 at the humans' counts),
+   * every category as good or better; 2 rings 0.120, 6 rings 0.118
+   * (MeshSegEvaluatePSB, see Documentation/PaperMapping.md).
+   */
+  int BoundaryRefinementRings = 4;
   /// @}
 
   FaceLabelRule FaceRule = FaceLabelRule::Majority;
@@ -268,7 +278,8 @@ struct SegmentationResult
   /// @name The hierarchy (SegmentHierarchy.h)
   /// Any count of segments is a cut of it (CutSegmentation): the labels
   /// above are the union of the Fine labels joined by the first MergesUsed
-  /// merges of Merges, renumbered.
+  /// merges of Merges, renumbered, and then, with BoundaryRefinementRings
+  /// > 0, their boundaries refined (RefineSegmentation).
   /// @{
   SegmentLabels Fine; ///< the fine segments, ids 0..n-1, with their seed index
   /// Per fine segment, the seed vertex it grew from (-1 if none).
@@ -288,6 +299,19 @@ struct SegmentationResult
  * change of the count alone is applied without segmenting again.
  */
 void CutSegmentation(SegmentationResult& result, const std::vector<Index>& seeds, int numberOfSegments);
+
+/**
+ * Refines the boundaries of the labels of `result` (BoundaryRefinement.h)
+ * within `rings` face rings (0: unchanged), as SegmentMesh does after the
+ * cut with SegmentationOptions::BoundaryRefinementRings; then segments
+ * left under `absorbBelow` of their component's area join a neighbour
+ * (SegmentMesh passes MinimumSegmentAreaFraction for the automatic count,
+ * 0 for an exact one). After a CutSegmentation, this gives SegmentMesh's
+ * labels for that count.
+ * @throws meshseg::Error when rings < 0.
+ */
+void RefineSegmentation(
+  const TriMeshTopology& topo, const Points& V, SegmentationResult& result, int rings, double absorbBelow);
 
 /**
  * Segments a mesh by growing one segment from each seed (see the file

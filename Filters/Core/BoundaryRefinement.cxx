@@ -1,0 +1,313 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "meshseg/BoundaryRefinement.h"
+
+#include "meshseg/FaceLabels.h"
+#include "meshseg/MaxFlow.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace meshseg
+{
+
+namespace
+{
+
+/// d(e) of the cut's cost between faces f and g: eta (1 - cos theta).
+double AngularDistance(const TriMeshTopology& topo, const Points& V, Index f, Index g)
+{
+  const Triangles& F = topo.OrientedFaces();
+  const Eigen::RowVector3d nf = topo.FaceNormals().row(f), ng = topo.FaceNormals().row(g);
+  Eigen::RowVector3d cf = Eigen::RowVector3d::Zero(), cg = Eigen::RowVector3d::Zero();
+  for (int k = 0; k < 3; ++k)
+  {
+    cf += V.row(F(f, k));
+    cg += V.row(F(g, k));
+  }
+  // Concave when the normals turn towards each other, as in BendAcross.
+  const bool concave = (ng - nf).dot(cg - cf) < 0.0;
+  return (concave ? 1.0 : ConvexEta) * (1.0 - std::clamp(nf.dot(ng), -1.0, 1.0));
+}
+
+/// The neighbouring pairs (a < b) of segments, sorted.
+std::vector<std::pair<Index, Index>> NeighbourPairs(const TriMeshTopology& topo, const std::vector<Index>& flab)
+{
+  std::vector<std::pair<Index, Index>> pairs;
+  for (Index e = 0; e < topo.NumEdges(); ++e)
+  {
+    const IndexRange ef = topo.EdgeFaces(e);
+    for (Index i = 0; i < ef.size(); ++i)
+    {
+      for (Index j = i + 1; j < ef.size(); ++j)
+      {
+        const Index a = flab[ef[i]], b = flab[ef[j]];
+        if (a != b)
+        {
+          pairs.push_back({ std::min(a, b), std::max(a, b) });
+        }
+      }
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+/// Scratch space of one pair's refinement, reused across pairs.
+struct Band
+{
+  std::vector<Index> Depth; ///< #F, face ring from the boundary; -1 outside
+  std::vector<Index> Faces; ///< the band's faces; node i is Faces[i]
+  std::vector<Index> Node;  ///< #F, node of a band face
+};
+
+/// The faces of a and b within `rings` rings of their shared boundary.
+void GrowBand(const TriMeshTopology& topo, const std::vector<Index>& flab, Index a, Index b, int rings, Band& band)
+{
+  const auto inPair = [&](Index g) { return flab[g] == a || flab[g] == b; };
+  band.Faces.clear();
+  for (Index f = 0; f < topo.NumFaces(); ++f)
+  {
+    if (!inPair(f))
+    {
+      continue;
+    }
+    for (int k = 0; k < 3 && band.Depth[f] < 0; ++k)
+    {
+      for (Index g : topo.EdgeFaces(topo.FaceEdge(f, k)))
+      {
+        if (g != f && inPair(g) && flab[g] != flab[f])
+        {
+          band.Depth[f] = 0;
+          band.Faces.push_back(f);
+          break;
+        }
+      }
+    }
+  }
+  for (size_t i = 0; i < band.Faces.size(); ++i)
+  {
+    const Index f = band.Faces[i];
+    if (band.Depth[f] >= rings)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      for (Index g : topo.EdgeFaces(topo.FaceEdge(f, k)))
+      {
+        if (inPair(g) && band.Depth[g] < 0)
+        {
+          band.Depth[g] = band.Depth[f] + 1;
+          band.Faces.push_back(g);
+        }
+      }
+    }
+  }
+  for (size_t i = 0; i < band.Faces.size(); ++i)
+  {
+    band.Node[band.Faces[i]] = static_cast<Index>(i);
+  }
+}
+
+/// The minimum cut between a's and b's faces outside the band; relabels
+/// the band. False (labels unchanged) when a or b lies wholly in the band.
+bool CutBand(const TriMeshTopology& topo, const Points& V, std::vector<Index>& flab, Index a, Index b, const Band& band)
+{
+  const Index n = static_cast<Index>(band.Faces.size());
+  const Index source = n, sink = n + 1;
+  MaxFlowGraph graph(n + 2);
+  struct Crossing
+  {
+    Index F, G;
+    double Length, D;
+  };
+  std::vector<Crossing> crossings;
+  bool anchoredA = false, anchoredB = false;
+  const double unlimited = std::numeric_limits<double>::infinity();
+  for (Index i = 0; i < n; ++i)
+  {
+    const Index f = band.Faces[i];
+    bool anchored = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      const Index e = topo.FaceEdge(f, k);
+      for (Index g : topo.EdgeFaces(e))
+      {
+        if (g == f)
+        {
+          continue;
+        }
+        if (band.Depth[g] < 0)
+        {
+          anchored = anchored || flab[g] == flab[f];
+        }
+        else if (g > f)
+        {
+          crossings.push_back({ i, band.Node[g], topo.EdgeLength(e), AngularDistance(topo, V, f, g) });
+        }
+      }
+    }
+    if (anchored)
+    {
+      const bool inA = flab[f] == a;
+      graph.AddEdge(inA ? source : sink, i, unlimited);
+      (inA ? anchoredA : anchoredB) = true;
+    }
+  }
+  if (!anchoredA || !anchoredB)
+  {
+    return false;
+  }
+  double meanD = 0.0;
+  for (const Crossing& c : crossings)
+  {
+    meanD += c.D;
+  }
+  meanD /= std::max<size_t>(crossings.size(), 1);
+  for (const Crossing& c : crossings)
+  {
+    graph.AddEdge(c.F, c.G, meanD > 0.0 ? c.Length / (1.0 + c.D / meanD) : c.Length);
+  }
+  const std::vector<char> sideA = graph.MinCut(source, sink);
+  for (Index i = 0; i < n; ++i)
+  {
+    flab[band.Faces[i]] = sideA[i] ? a : b;
+  }
+  return true;
+}
+
+} // namespace
+
+void RefineBoundaries(const TriMeshTopology& topo, const Points& V, SegmentLabels& labels, int rings)
+{
+  if (rings <= 0 || topo.NumFaces() == 0)
+  {
+    return;
+  }
+  std::vector<Index>& flab = labels.FaceLabels;
+  Band band;
+  band.Depth.assign(static_cast<size_t>(topo.NumFaces()), -1);
+  band.Node.assign(static_cast<size_t>(topo.NumFaces()), -1);
+  for (const auto& [a, b] : NeighbourPairs(topo, flab))
+  {
+    GrowBand(topo, flab, a, b, rings, band);
+    if (!band.Faces.empty())
+    {
+      CutBand(topo, V, flab, a, b, band);
+    }
+    for (Index f : band.Faces)
+    {
+      band.Depth[f] = -1;
+    }
+  }
+  ConnectFaceSegments(topo, static_cast<Index>(labels.SeedIndex.size()), flab);
+  MatchVertexLabels(topo, flab, labels.VertexLabels);
+}
+
+Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, double fraction)
+{
+  const Index n = static_cast<Index>(labels.SeedIndex.size());
+  if (!(fraction > 0.0) || n < 2)
+  {
+    return 0;
+  }
+  std::vector<Index>& flab = labels.FaceLabels;
+  std::vector<double> area(static_cast<size_t>(n), 0.0), componentArea(static_cast<size_t>(topo.NumComponents()), 0.0);
+  std::vector<Index> component(static_cast<size_t>(n), 0);
+  for (Index f = 0; f < topo.NumFaces(); ++f)
+  {
+    area[flab[f]] += topo.FaceAreas()[f];
+    componentArea[topo.FaceComponents()[f]] += topo.FaceAreas()[f];
+    component[flab[f]] = topo.FaceComponents()[f];
+  }
+  std::vector<char> gone(static_cast<size_t>(n), 0);
+  Index removed = 0;
+  for (;;)
+  {
+    // The smallest segment under the threshold that has a neighbour.
+    Index small = -1;
+    std::vector<double> shared(static_cast<size_t>(n), 0.0);
+    for (Index l = 0; l < n; ++l)
+    {
+      if (!gone[l] && area[l] < fraction * componentArea[component[l]] && (small < 0 || area[l] < area[small]))
+      {
+        std::fill(shared.begin(), shared.end(), 0.0);
+        for (Index e = 0; e < topo.NumEdges(); ++e)
+        {
+          const IndexRange ef = topo.EdgeFaces(e);
+          for (Index i = 0; i + 1 < ef.size(); ++i)
+          {
+            const Index a = flab[ef[i]], b = flab[ef[i + 1]];
+            if (a != b && (a == l || b == l))
+            {
+              shared[a == l ? b : a] += topo.EdgeLength(e);
+            }
+          }
+        }
+        if (std::any_of(shared.begin(), shared.end(), [](double x) { return x > 0.0; }))
+        {
+          small = l;
+        }
+      }
+    }
+    if (small < 0)
+    {
+      break;
+    }
+    std::fill(shared.begin(), shared.end(), 0.0);
+    for (Index e = 0; e < topo.NumEdges(); ++e)
+    {
+      const IndexRange ef = topo.EdgeFaces(e);
+      for (Index i = 0; i + 1 < ef.size(); ++i)
+      {
+        const Index a = flab[ef[i]], b = flab[ef[i + 1]];
+        if (a != b && (a == small || b == small))
+        {
+          shared[a == small ? b : a] += topo.EdgeLength(e);
+        }
+      }
+    }
+    // The longest shared boundary; ties: the smaller label.
+    const Index into = static_cast<Index>(std::max_element(shared.begin(), shared.end()) - shared.begin());
+    for (Index& l : flab)
+    {
+      l = l == small ? into : l;
+    }
+    for (Index& l : labels.VertexLabels)
+    {
+      l = l == small ? into : l;
+    }
+    area[into] += area[small];
+    gone[small] = 1;
+    ++removed;
+  }
+  if (removed == 0)
+  {
+    return 0;
+  }
+  std::vector<Index> renumber(static_cast<size_t>(n), -1), seedIndex;
+  for (Index l = 0, k = 0; l < n; ++l)
+  {
+    if (!gone[l])
+    {
+      renumber[l] = k++;
+      seedIndex.push_back(labels.SeedIndex[l]);
+    }
+  }
+  for (Index& l : flab)
+  {
+    l = renumber[l];
+  }
+  for (Index& l : labels.VertexLabels)
+  {
+    l = renumber[l];
+  }
+  labels.SeedIndex = std::move(seedIndex);
+  return removed;
+}
+
+} // namespace meshseg
