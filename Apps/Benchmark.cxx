@@ -217,7 +217,7 @@ bool RunModel(const std::string& dataDir, const Options& opt, const BenchmarkSet
 
 const char* Usage = "usage: meshseg benchmark DATADIR [--out DIR (default: benchmark)] "
                     "[--segments auto|by-model|by-category] [--seed-limit auto|by-model|by-category] "
-                    "[--sample-seeds N] "
+                    "[--sample-seeds N] [--boundary-rings N] "
                     "[--match-segeval] [--labels] [--max-seeds N] [--radius-factor F | --radius R] "
                     "[--agd-sources M] [--agd-all] [--geodesic exact|heat|dijkstra] [--no-centre-rule] [--paper]";
 }

@@ -47,7 +47,7 @@ const std::vector<std::string> FlagOptions = JoinLists({ "--stats" }, Segmentati
 const std::vector<std::string>& SegmentationValuedOptions()
 {
   static const std::vector<std::string> names = { "--max-seeds", "--radius-factor", "--radius",
-    "--agd-sources", "--geodesic", "--seeds", "--threads", "--sample-seeds" };
+    "--agd-sources", "--geodesic", "--seeds", "--threads", "--sample-seeds", "--boundary-rings" };
   return names;
 }
 
@@ -140,6 +140,15 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
       return false;
     }
     filter->SetNumberOfSampleSeeds(static_cast<int>(ints[0]));
+  }
+  if (opt.Has("--boundary-rings"))
+  {
+    if (!ParseIdList(opt.Get("--boundary-rings"), ints) || ints.size() != 1 || ints[0] < 0 || ints[0] > 100)
+    {
+      error = "--boundary-rings must be an integer from 0 (off) to 100, got '" + opt.Get("--boundary-rings") + "'";
+      return false;
+    }
+    filter->SetBoundaryRefinementRings(static_cast<int>(ints[0]));
   }
   if (opt.Has("--agd-all"))
   {
@@ -269,7 +278,7 @@ int Run(const Args& args, bool segment)
   {
     return Fail(segment ? "usage: meshseg segment INPUT [-o OUT.vtp] [--labels OUT.seg] [--max-seeds N] "
                           "[--radius-factor F | --radius R] [--agd-sources M] [--threads N] [--geodesic exact|heat|dijkstra] "
-                          "[--sample-seeds N] [--segments K] [--seeds ID,...] [--paper] [--no-merge-points] [--keep-degenerate-faces] "
+                          "[--sample-seeds N] [--segments K] [--boundary-rings N] [--seeds ID,...] [--paper] [--no-merge-points] [--keep-degenerate-faces] "
                           "[--no-triangulate] [--orient-faces] [--stats]"
                         : "usage: meshseg seeds INPUT [--max-seeds N] [--radius-factor F | --radius R] "
                           "[--sample-seeds N] [--agd-sources M] [--geodesic exact|heat|dijkstra] -o OUT.vtp [--stats]");

@@ -6,6 +6,7 @@
 #include "vtkMeshSegOutputArrays.h"
 
 #include "meshseg/Pipeline.h"
+#include "meshseg/Topology.h"
 
 #include "vtkDataSet.h"
 #include "vtkInformation.h"
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +33,8 @@ struct vtkMeshSegPointGuidedSegmentation::CachedStages
   vtkMTimeType PointsTime = 0;
   bool UserSeeds = false;
   meshseg::PipelineResult Result;
+  // Built at the first re-cut, for its boundary refinement.
+  std::unique_ptr<meshseg::TriMeshTopology> Topology;
 };
 
 //------------------------------------------------------------------------------
@@ -153,6 +157,17 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
     try
     {
       meshseg::CutSegmentation(cache->Result.Segmentation, cache->Result.Seeds.Seeds, this->NumberOfSegments);
+      if (options.Segmentation.BoundaryRefinementRings > 0)
+      {
+        if (!cache->Topology)
+        {
+          cache->Topology =
+            std::make_unique<meshseg::TriMeshTopology>(this->PreparedMesh().V, this->PreparedMesh().F);
+        }
+        meshseg::RefineSegmentation(*cache->Topology, this->PreparedMesh().V, cache->Result.Segmentation,
+          options.Segmentation.BoundaryRefinementRings,
+          this->NumberOfSegments == 0 ? options.Segmentation.MinimumSegmentAreaFraction : 0.0);
+      }
     }
     catch (const std::exception& e)
     {

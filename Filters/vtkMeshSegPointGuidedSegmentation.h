@@ -151,6 +151,17 @@ public:
 
   ///@{
   /**
+   * Beyond the paper: each boundary between two segments moves to the
+   * minimum cut (short, along concave creases) of the faces within this
+   * many face rings of it; 0 off, up to 100, default 4. Meaning:
+   * meshseg::SegmentationOptions::BoundaryRefinementRings.
+   */
+  vtkSetClampMacro(BoundaryRefinementRings, int, 0, 100);
+  vtkGetMacro(BoundaryRefinementRings, int);
+  ///@}
+
+  ///@{
+  /**
    * The number of segments: 0 (default) automatic, K > 0 exactly
    * max(K, number of connected components) segments, cut from the merge
    * hierarchy (see vtkMeshSegSegmentation::SetNumberOfSegments). Changing
@@ -220,6 +231,7 @@ protected:
   double ConcaveCreaseFactor = 0.0;
   double MergeConcavityThreshold = 0.0;
   double MergeNeckRatio = 0.0;
+  int BoundaryRefinementRings = 0;
   int NumberOfSegments = 0;
 
 private:

@@ -134,6 +134,17 @@ public:
 
   ///@{
   /**
+   * Beyond the paper: each boundary between two segments moves to the
+   * minimum cut (short, along concave creases) of the faces within this
+   * many face rings of it; 0 off, up to 100, default 4. Meaning:
+   * meshseg::SegmentationOptions::BoundaryRefinementRings.
+   */
+  vtkSetClampMacro(BoundaryRefinementRings, int, 0, 100);
+  vtkGetMacro(BoundaryRefinementRings, int);
+  ///@}
+
+  ///@{
+  /**
    * The number of segments, 0 (default: automatic) to 10000. K > 0 gives
    * exactly max(K, number of connected components) segments (each
    * component gets its share), as long as the seeds grew that many fine
@@ -174,6 +185,7 @@ protected:
   double ConcaveCreaseFactor = 0.0;
   double MergeConcavityThreshold = 0.0;
   double MergeNeckRatio = 0.0;
+  int BoundaryRefinementRings = 0;
   int NumberOfSegments = 0;
 
 private:

@@ -482,6 +482,11 @@
         <DoubleRangeDomain name="range" min="0" max="1000" />
         <Documentation>Beyond the paper: a boundary shorter than this times sqrt(area of the smaller segment) merges last, so that arms and legs stay parts (0: off).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="BoundaryRefinementRings" label="Boundary Refinement Rings" command="SetBoundaryRefinementRings"
+                         number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>Beyond the paper: each boundary between two segments moves to the shortest cut along concave creases within this many face rings of it (0: off).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="ConcaveCreaseFactor" label="Concave Crease Factor" command="SetConcaveCreaseFactor"
                             number_of_elements="1" default_values="0.0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1000" />
@@ -502,6 +507,7 @@
         <Property name="MinimumSegmentAreaFraction" />
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
+        <Property name="BoundaryRefinementRings" />
         <Property name="ConcaveCreaseFactor" />
       </PropertyGroup>
       <Hints>
@@ -697,6 +703,11 @@
         <DoubleRangeDomain name="range" min="0" max="1000" />
         <Documentation>Beyond the paper: a boundary shorter than this times sqrt(area of the smaller segment) merges last, so that arms and legs stay parts (0: off).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="BoundaryRefinementRings" label="Boundary Refinement Rings" command="SetBoundaryRefinementRings"
+                         number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>Beyond the paper: each boundary between two segments moves to the shortest cut along concave creases within this many face rings of it (0: off).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="ConcaveCreaseFactor" label="Concave Crease Factor" command="SetConcaveCreaseFactor"
                             number_of_elements="1" default_values="0.0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1000" />
@@ -737,6 +748,7 @@
         <Property name="MinimumSegmentAreaFraction" />
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
+        <Property name="BoundaryRefinementRings" />
         <Property name="ConcaveCreaseFactor" />
       </PropertyGroup>
       <Hints>
