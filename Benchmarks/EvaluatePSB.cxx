@@ -14,7 +14,7 @@
 // SPEC is "base[,key=value]...", base = default | paper, keys:
 //   path=sp|cw  length=printed|scaled  convexity=mean|si|dihedral
 //   w1c= w2c= (convex weights) w1v= w2v= (concave weights) w3=
-//   minarea= merge= neck= crease=
+//   minarea= merge= neck= crease=  rings=N (BoundaryRefinementRings)
 //   samples=N  the paper's seeds and the first N sample seeds of the
 //              pipeline's (paper: 0; a prefix of the farthest-point order,
 //              exact on one-component meshes)
@@ -104,6 +104,10 @@ Config ParseConfig(const std::string& spec)
     else if (k == "samples")
     {
       c.SampleSeeds = std::stoi(v);
+    }
+    else if (k == "rings")
+    {
+      o.BoundaryRefinementRings = std::stoi(v);
     }
     else if (k == "k")
     {
