@@ -224,40 +224,9 @@ Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, do
     componentArea[topo.FaceComponents()[f]] += topo.FaceAreas()[f];
     component[flab[f]] = topo.FaceComponents()[f];
   }
-  std::vector<char> gone(static_cast<size_t>(n), 0);
-  Index removed = 0;
-  for (;;)
-  {
-    // The smallest segment under the threshold that has a neighbour.
-    Index small = -1;
-    std::vector<double> shared(static_cast<size_t>(n), 0.0);
-    for (Index l = 0; l < n; ++l)
-    {
-      if (!gone[l] && area[l] < fraction * componentArea[component[l]] && (small < 0 || area[l] < area[small]))
-      {
-        std::fill(shared.begin(), shared.end(), 0.0);
-        for (Index e = 0; e < topo.NumEdges(); ++e)
-        {
-          const IndexRange ef = topo.EdgeFaces(e);
-          for (Index i = 0; i + 1 < ef.size(); ++i)
-          {
-            const Index a = flab[ef[i]], b = flab[ef[i + 1]];
-            if (a != b && (a == l || b == l))
-            {
-              shared[a == l ? b : a] += topo.EdgeLength(e);
-            }
-          }
-        }
-        if (std::any_of(shared.begin(), shared.end(), [](double x) { return x > 0.0; }))
-        {
-          small = l;
-        }
-      }
-    }
-    if (small < 0)
-    {
-      break;
-    }
+  // Per label, the length of the boundary it shares with segment `l`.
+  std::vector<double> shared(static_cast<size_t>(n), 0.0);
+  const auto sharedWith = [&](Index l) {
     std::fill(shared.begin(), shared.end(), 0.0);
     for (Index e = 0; e < topo.NumEdges(); ++e)
     {
@@ -265,12 +234,33 @@ Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, do
       for (Index i = 0; i + 1 < ef.size(); ++i)
       {
         const Index a = flab[ef[i]], b = flab[ef[i + 1]];
-        if (a != b && (a == small || b == small))
+        if (a != b && (a == l || b == l))
         {
-          shared[a == small ? b : a] += topo.EdgeLength(e);
+          shared[a == l ? b : a] += topo.EdgeLength(e);
         }
       }
     }
+    return std::any_of(shared.begin(), shared.end(), [](double x) { return x > 0.0; });
+  };
+  std::vector<char> gone(static_cast<size_t>(n), 0);
+  Index removed = 0;
+  for (;;)
+  {
+    // The smallest segment under the threshold that has a neighbour.
+    Index small = -1;
+    for (Index l = 0; l < n; ++l)
+    {
+      if (!gone[l] && area[l] < fraction * componentArea[component[l]] && (small < 0 || area[l] < area[small]) &&
+        sharedWith(l))
+      {
+        small = l;
+      }
+    }
+    if (small < 0)
+    {
+      break;
+    }
+    sharedWith(small);
     // The longest shared boundary; ties: the smaller label.
     const Index into = static_cast<Index>(std::max_element(shared.begin(), shared.end()) - shared.begin());
     for (Index& l : flab)
