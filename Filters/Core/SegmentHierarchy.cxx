@@ -130,6 +130,11 @@ bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
         continue;
       }
       const double smaller = std::min(area[p], area[l.To]);
+      // Exactly no concave edge: on flat faces the bends are rounding noise
+      // of either sign, and which of those boundaries count as necks decides
+      // the merge order there. A tolerance (1e-3 rad) looked cleaner but
+      // left ties between zero-score pairs to the region ids, which cut CAD
+      // boxes arbitrarily (Mech 0.089 -> 0.170 on the benchmark).
       const bool smoothConvex = l.Concavity <= 0.0 && l.Bend <= NeckSmoothBend * l.Length;
       const bool neck = l.Length < neckRatio * std::sqrt(smaller) && !smoothConvex;
       const double value = l.Concavity / l.Length + (neck ? NeckPenalty : 0.0);

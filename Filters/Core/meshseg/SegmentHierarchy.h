@@ -60,10 +60,11 @@ constexpr double NeckPenalty = 4.0;
  * exception, the patches of a round body (a sphere with arms) met each
  * other on "necks" and the body stayed in pieces. A sharp convex rim (a
  * bearing's, a plier's) bends far more and stays a neck. On the 114
- * benchmark models, against no exception: 1 - RI 0.1237 against 0.1251
- * automatically, 0.1222 against 0.1225 with the humans' counts
- * (MeshSegEvaluatePSB); 0.1 and 0.15 measure alike, 0.05 leaves the
- * sphere's body in pieces, and dropping the concave-edge test costs 0.02.
+ * benchmark models, before the boundary refinement, against no exception:
+ * 1 - RI 0.1237 against 0.1251 automatically, 0.1222 against 0.1225 with
+ * the humans' counts (MeshSegEvaluatePSB); 0.1 and 0.15 measure alike,
+ * 0.05 leaves the sphere's body in pieces, and dropping the concave-edge
+ * test costs 0.02.
  */
 constexpr double NeckSmoothBend = 0.15;
 
