@@ -33,7 +33,7 @@ struct vtkMeshSegPointGuidedSegmentation::CachedStages
   vtkMTimeType PointsTime = 0;
   bool UserSeeds = false;
   meshseg::PipelineResult Result;
-  // Built at the first re-cut, for its boundary refinement.
+  // Built at the first re-cut (RunPipeline keeps none), for the refinement.
   std::unique_ptr<meshseg::TriMeshTopology> Topology;
 };
 
@@ -156,18 +156,13 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
   {
     try
     {
-      meshseg::CutSegmentation(cache->Result.Segmentation, cache->Result.Seeds.Seeds, this->NumberOfSegments);
-      if (options.Segmentation.BoundaryRefinementRings > 0)
+      if (!cache->Topology)
       {
-        if (!cache->Topology)
-        {
-          cache->Topology =
-            std::make_unique<meshseg::TriMeshTopology>(this->PreparedMesh().V, this->PreparedMesh().F);
-        }
-        meshseg::RefineSegmentation(*cache->Topology, this->PreparedMesh().V, cache->Result.Segmentation,
-          options.Segmentation.BoundaryRefinementRings,
-          this->NumberOfSegments == 0 ? options.Segmentation.MinimumSegmentAreaFraction : 0.0);
+        cache->Topology =
+          std::make_unique<meshseg::TriMeshTopology>(this->PreparedMesh().V, this->PreparedMesh().F);
       }
+      meshseg::RecutSegmentation(*cache->Topology, this->PreparedMesh().V, cache->Result.Segmentation,
+        cache->Result.Seeds.Seeds, options.Segmentation);
     }
     catch (const std::exception& e)
     {

@@ -3,6 +3,7 @@
 
 #include "meshseg/FaceLabels.h"
 #include "meshseg/MaxFlow.h"
+#include "meshseg/RegionGraph.h"
 
 #include <algorithm>
 #include <cmath>
@@ -224,56 +225,22 @@ Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, do
     componentArea[topo.FaceComponents()[f]] += topo.FaceAreas()[f];
     component[flab[f]] = topo.FaceComponents()[f];
   }
-  // Per label, the length of the boundary it shares with segment `l`.
-  std::vector<double> shared(static_cast<size_t>(n), 0.0);
-  const auto sharedWith = [&](Index l) {
-    std::fill(shared.begin(), shared.end(), 0.0);
-    for (Index e = 0; e < topo.NumEdges(); ++e)
-    {
-      const IndexRange ef = topo.EdgeFaces(e);
-      for (Index i = 0; i + 1 < ef.size(); ++i)
-      {
-        const Index a = flab[ef[i]], b = flab[ef[i + 1]];
-        if (a != b && (a == l || b == l))
-        {
-          shared[a == l ? b : a] += topo.EdgeLength(e);
-        }
-      }
-    }
-    return std::any_of(shared.begin(), shared.end(), [](double x) { return x > 0.0; });
-  };
-  std::vector<char> gone(static_cast<size_t>(n), 0);
-  Index removed = 0;
-  for (;;)
+  std::vector<double> threshold(static_cast<size_t>(n));
+  for (Index l = 0; l < n; ++l)
   {
-    // The smallest segment under the threshold that has a neighbour.
-    Index small = -1;
-    for (Index l = 0; l < n; ++l)
-    {
-      if (!gone[l] && area[l] < fraction * componentArea[component[l]] && (small < 0 || area[l] < area[small]) &&
-        sharedWith(l))
-      {
-        small = l;
-      }
-    }
-    if (small < 0)
-    {
-      break;
-    }
-    sharedWith(small);
-    // The longest shared boundary; ties: the smaller label.
-    const Index into = static_cast<Index>(std::max_element(shared.begin(), shared.end()) - shared.begin());
-    for (Index& l : flab)
-    {
-      l = l == small ? into : l;
-    }
-    for (Index& l : labels.VertexLabels)
-    {
-      l = l == small ? into : l;
-    }
+    threshold[l] = fraction * componentArea[component[l]];
+  }
+  // The small-segment rule of the merge hierarchy, on the refined labels.
+  RegionGraph graph(n);
+  std::vector<RegionBoundary> boundaries = LabelBoundaries(topo, flab);
+  graph.Build(boundaries);
+  Index removed = 0;
+  for (Index small; (small = SmallestRegionBelow(graph, area, threshold)) >= 0; ++removed)
+  {
+    const Index into = graph.LongestBoundaryNeighbour(small);
+    graph.Merge(small, into);
     area[into] += area[small];
-    gone[small] = 1;
-    ++removed;
+    area[small] = 0.0;
   }
   if (removed == 0)
   {
@@ -282,7 +249,7 @@ Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, do
   std::vector<Index> renumber(static_cast<size_t>(n), -1), seedIndex;
   for (Index l = 0, k = 0; l < n; ++l)
   {
-    if (!gone[l])
+    if (graph.Find(l) == l)
     {
       renumber[l] = k++;
       seedIndex.push_back(labels.SeedIndex[l]);
@@ -290,11 +257,11 @@ Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, do
   }
   for (Index& l : flab)
   {
-    l = renumber[l];
+    l = renumber[graph.Find(l)];
   }
   for (Index& l : labels.VertexLabels)
   {
-    l = renumber[l];
+    l = renumber[graph.Find(l)];
   }
   labels.SeedIndex = std::move(seedIndex);
   return removed;

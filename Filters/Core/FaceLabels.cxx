@@ -49,6 +49,24 @@ std::vector<Index> MajorityLabels(
 
 } // namespace
 
+std::vector<RegionBoundary> LabelBoundaries(const TriMeshTopology& topo, const std::vector<Index>& flab)
+{
+  std::vector<RegionBoundary> boundaries;
+  for (Index e = 0; e < topo.NumEdges(); ++e)
+  {
+    const IndexRange ef = topo.EdgeFaces(e);
+    for (Index k = 1; k < ef.size(); ++k)
+    {
+      const Index a = flab[ef[0]], b = flab[ef[k]];
+      if (a != b)
+      {
+        boundaries.push_back({ a, b, topo.EdgeLength(e), 0.0 });
+      }
+    }
+  }
+  return boundaries;
+}
+
 void ConnectFaceSegments(const TriMeshTopology& topo, Index nlabels, std::vector<Index>& flab)
 {
   const Index nf = topo.NumFaces();
@@ -99,19 +117,7 @@ void ConnectFaceSegments(const TriMeshTopology& topo, Index nlabels, std::vector
     return;
   }
   RegionGraph graph(nfp);
-  std::vector<RegionBoundary> boundaries;
-  for (Index e = 0; e < ne; ++e)
-  {
-    const IndexRange ef = topo.EdgeFaces(e);
-    for (Index k = 1; k < ef.size(); ++k)
-    {
-      const Index a = fpiece[ef[0]], b = fpiece[ef[k]];
-      if (a != b)
-      {
-        boundaries.push_back({ a, b, topo.EdgeLength(e), 0.0 });
-      }
-    }
-  }
+  std::vector<RegionBoundary> boundaries = LabelBoundaries(topo, fpiece);
   graph.Build(boundaries);
   AbsorbIslands(graph, fpArea, fpMain);
   for (Index f = 0; f < nf; ++f)

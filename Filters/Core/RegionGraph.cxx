@@ -120,6 +120,24 @@ Index RegionGraph::LongestBoundaryNeighbour(Index root) const
   return best;
 }
 
+Index SmallestRegionBelow(RegionGraph& graph, const std::vector<double>& area,
+  const std::vector<double>& threshold)
+{
+  Index smallest = -1;
+  for (Index p = 0; p < static_cast<Index>(area.size()); ++p)
+  {
+    if (graph.Find(p) != p || graph.Neighbours(p).empty())
+    {
+      continue;
+    }
+    if (area[p] < threshold[p] && (smallest < 0 || area[p] < area[smallest]))
+    {
+      smallest = p;
+    }
+  }
+  return smallest;
+}
+
 void RegionGraph::Merge(Index from, Index into)
 {
   this->Root[from] = into;

@@ -86,26 +86,6 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
   return boundaries;
 }
 
-/// The smallest segment below its area threshold that has a neighbour, -1
-/// if none.
-Index SmallestSmallSegment(RegionGraph& graph, const std::vector<double>& area,
-  const std::vector<double>& threshold)
-{
-  Index smallest = -1;
-  for (Index p = 0; p < static_cast<Index>(area.size()); ++p)
-  {
-    if (graph.Find(p) != p || graph.Neighbours(p).empty())
-    {
-      continue;
-    }
-    if (area[p] < threshold[p] && (smallest < 0 || area[p] < area[smallest]))
-    {
-      smallest = p;
-    }
-  }
-  return smallest;
-}
-
 /**
  * The neighbouring pair of least score (see SegmentHierarchy.h); false when
  * no pair is left. With `bySize`, the pair of least score times the square
@@ -183,7 +163,7 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
   for (;;)
   {
     SegmentMerge m;
-    const Index small = SmallestSmallSegment(graph, area, threshold);
+    const Index small = SmallestRegionBelow(graph, area, threshold);
     if (small >= 0)
     {
       m = { graph.LongestBoundaryNeighbour(small), small, -1.0 };
@@ -226,22 +206,13 @@ SegmentLabels CutMergeOrder(
   const SegmentLabels& fine, const std::vector<SegmentMerge>& order, Index merges)
 {
   const Index n = static_cast<Index>(fine.SeedIndex.size());
-  std::vector<Index> root(static_cast<std::size_t>(n));
-  for (Index p = 0; p < n; ++p)
-  {
-    root[p] = p;
-  }
-  auto find = [&root](Index x) {
-    while (root[x] != x)
-    {
-      root[x] = root[root[x]];
-      x = root[x];
-    }
-    return x;
-  };
+  // Which element represents a set does not matter: the labels below are
+  // ordered by seed and vertex.
+  UnionFind sets(n);
+  const auto find = [&sets](Index x) { return sets.Find(x); };
   for (Index k = 0; k < merges && k < static_cast<Index>(order.size()); ++k)
   {
-    root[find(order[k].From)] = find(order[k].Into);
+    sets.Unite(order[k].From, order[k].Into);
   }
   // Each segment: its smallest seed index and smallest vertex id.
   std::vector<Index> seedIndex(static_cast<std::size_t>(n), -1);

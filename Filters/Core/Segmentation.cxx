@@ -149,9 +149,7 @@ SegmentationResult SegmentMesh(const TriMeshTopology& topo, const Points& V,
   {
     result.FineSegmentSeed.push_back(i >= 0 ? seeds[i] : -1);
   }
-  CutSegmentation(result, seeds, options.NumberOfSegments);
-  RefineSegmentation(topo, V, result, options.BoundaryRefinementRings,
-    options.NumberOfSegments == 0 ? options.MinimumSegmentAreaFraction : 0.0);
+  RecutSegmentation(topo, V, result, seeds, options);
   ReportProgress(progress, 1.0);
   return result;
 }
@@ -205,6 +203,15 @@ void RefineSegmentation(const TriMeshTopology& topo, const Points& V, Segmentati
   }
   result.VertexLabels = std::move(labels.VertexLabels);
   result.FaceLabels = std::move(labels.FaceLabels);
+}
+
+void RecutSegmentation(const TriMeshTopology& topo, const Points& V, SegmentationResult& result,
+  const std::vector<Index>& seeds, const SegmentationOptions& options)
+{
+  CutSegmentation(result, seeds, options.NumberOfSegments);
+  // An exact count keeps the segments the refinement thins out.
+  RefineSegmentation(topo, V, result, options.BoundaryRefinementRings,
+    options.NumberOfSegments == 0 ? options.MinimumSegmentAreaFraction : 0.0);
 }
 
 } // namespace meshseg

@@ -120,8 +120,9 @@ Scores Segment(const Mesh& m, const std::vector<int>& truth, int parts, const st
   s.AutomaticSegments = r.Segmentation.NumberOfSegments;
   s.Automatic = RandError(m, r.Segmentation.FaceLabels, truth);
   s.AutomaticDistinct = PartsInDistinctSegments(r.Segmentation.FaceLabels, truth);
-  CutSegmentation(r.Segmentation, r.Seeds.Seeds, parts);
-  RefineSegmentation(TriMeshTopology(m.V, m.F), m.V, r.Segmentation, SegmentationOptions().BoundaryRefinementRings, 0.0);
+  SegmentationOptions withCount;
+  withCount.NumberOfSegments = parts;
+  RecutSegmentation(TriMeshTopology(m.V, m.F), m.V, r.Segmentation, r.Seeds.Seeds, withCount);
   EXPECT_EQ(r.Segmentation.NumberOfSegments, parts) << what;
   s.WithCount = RandError(m, r.Segmentation.FaceLabels, truth);
   s.WithCountDistinct = PartsInDistinctSegments(r.Segmentation.FaceLabels, truth);

@@ -9,6 +9,7 @@
 #define meshseg_FaceLabels_h
 
 #include "meshseg/ConnectedSegments.h"
+#include "meshseg/RegionGraph.h"
 #include "meshseg/SegmentLabels.h"
 #include "meshseg/Topology.h"
 #include "meshseg/Types.h"
@@ -33,6 +34,12 @@ namespace meshseg
  */
 SegmentLabels LabelFaces(const TriMeshTopology& topo, const VertexSegments& segments,
   const std::vector<double>& cost);
+
+/// The boundaries between faces of different labels `flab`, one entry per
+/// mesh edge and pair of its faces (the first face with each other one),
+/// with the edge's length and no concavity: the region graph of a
+/// labelling (RegionGraph::Build).
+std::vector<RegionBoundary> LabelBoundaries(const TriMeshTopology& topo, const std::vector<Index>& flab);
 
 /// Each of the `nlabels` labels of `flab` keeps its face-connected piece of
 /// largest area (ties: smallest face id); the other pieces join the

@@ -87,6 +87,14 @@ private:
 };
 
 /**
+ * The smallest root region whose area is below its threshold and that has a
+ * neighbour (ties: smaller id); -1 if none. The small-segment rule of the
+ * merge hierarchy and of the absorption after the boundary refinement.
+ */
+Index SmallestRegionBelow(RegionGraph& graph, const std::vector<double>& area,
+  const std::vector<double>& threshold);
+
+/**
  * Connectivity clean-up: every region that is not a main one (isMain) is
  * merged, smallest area first (ties by region id), into the neighbour it
  * shares the longest boundary with, unless it has been merged into a main

@@ -314,6 +314,16 @@ void RefineSegmentation(
   const TriMeshTopology& topo, const Points& V, SegmentationResult& result, int rings, double absorbBelow);
 
 /**
+ * The labels SegmentMesh gives with `options` (its NumberOfSegments,
+ * BoundaryRefinementRings and MinimumSegmentAreaFraction), from the
+ * hierarchy of a result already computed: CutSegmentation, then
+ * RefineSegmentation, absorbing slivers for the automatic count only. How a
+ * change of the count alone is applied without segmenting again.
+ */
+void RecutSegmentation(const TriMeshTopology& topo, const Points& V, SegmentationResult& result,
+  const std::vector<Index>& seeds, const SegmentationOptions& options);
+
+/**
  * Segments a mesh by growing one segment from each seed (see the file
  * documentation for the cost and the clustering).
  *
