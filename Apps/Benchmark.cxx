@@ -19,8 +19,8 @@
 // one run per model: the automatic count and k = the humans' most common
 // count for the model (the hierarchy cut again, without computing the stages
 // again); --segments chooses which one the labels, the contact sheet and the
-// main columns are (by-category: k = the category's count, scored as a
-// third). A progress line per model goes to standard error.
+// main columns are (by-category: k = the category's count, in the main
+// columns only). A progress line per model goes to standard error.
 #include "BenchmarkReport.h"
 #include "CommandLine.h"
 #include "Commands.h"
@@ -57,8 +57,6 @@ double Since(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Segments and scores one model, and renders its tile of the contact sheet
-/// into `tile` (left null, with a warning, when rendering fails).
 /// The face labels of the filter's output at `count` segments (0:
 /// automatic), re-executing it; the segment count in `segments`.
 bool LabelsAt(vtkMeshSegPointGuidedSegmentation* filter, vtkPolyData* mesh, int count,
@@ -79,6 +77,8 @@ bool LabelsAt(vtkMeshSegPointGuidedSegmentation* filter, vtkPolyData* mesh, int 
   return true;
 }
 
+/// Segments and scores one model, and renders its tile of the contact sheet
+/// into `tile` (left null, with a warning, when rendering fails).
 bool RunModel(const std::string& dataDir, const Options& opt, const BenchmarkSettings& settings,
   const std::string& labelsDir, BenchmarkResult& r, vtkSmartPointer<vtkImageData>& tile, std::string& error)
 {
