@@ -19,6 +19,8 @@
  *   of a face at one of its points, else of a face at the point nearest to
  *   it; vertex and line cells (which are not surface) get -1 in integer
  *   arrays and NaN in real ones;
+ * - a point no face uses (unreferenced points are common in scans) is in
+ *   no segment: its SegmentId is -1, and it counts in no NumberOfSegments;
  * - point ids in the outputs (field array SeedPointIds, point array
  *   vtkOriginalPointIds of a second output) are input point ids.
  * A mesh that needs none of this (triangles only, nothing to merge or

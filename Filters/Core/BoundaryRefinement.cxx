@@ -261,7 +261,7 @@ Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, do
   }
   for (Index& l : labels.VertexLabels)
   {
-    l = renumber[graph.Find(l)];
+    l = l >= 0 ? renumber[graph.Find(l)] : -1; // -1: in no face
   }
   labels.SeedIndex = std::move(seedIndex);
   return removed;

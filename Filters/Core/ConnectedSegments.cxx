@@ -18,7 +18,8 @@ VertexSegments ConnectSegments(
   const std::vector<Index>& comp = topo.VertexComponents();
 
   // Pieces of equal label. label = seed index for seeded vertices,
-  // nseeds + component id in seedless components (one segment each).
+  // nseeds + component id in seedless components (one segment each). A
+  // vertex in no face is a piece of its own, but no segment: it gets -1.
   std::vector<Index> label(static_cast<size_t>(nv));
   for (Index v = 0; v < nv; ++v)
   {
@@ -87,10 +88,18 @@ VertexSegments ConnectSegments(
       rootMinVertex[r] = v;
     }
   }
+  std::vector<char> isolated(static_cast<size_t>(npieces), 0);
+  for (Index v = 0; v < nv; ++v)
+  {
+    if (topo.IsIsolated(v))
+    {
+      isolated[piece[v]] = 1; // a piece of one vertex, without edges
+    }
+  }
   std::vector<Index> roots;
   for (Index p = 0; p < npieces; ++p)
   {
-    if (graph.Find(p) == p)
+    if (graph.Find(p) == p && !isolated[p])
     {
       roots.push_back(p);
     }
@@ -118,7 +127,7 @@ VertexSegments ConnectSegments(
   out.Labels.resize(static_cast<size_t>(nv));
   for (Index v = 0; v < nv; ++v)
   {
-    out.Labels[v] = rootLabel[graph.Find(piece[v])];
+    out.Labels[v] = rootLabel[graph.Find(piece[v])]; // -1 when isolated
   }
   return out;
 }

@@ -186,11 +186,8 @@ SegmentLabels LabelFaces(const TriMeshTopology& topo, const VertexSegments& segm
   MatchVertexLabels(topo, out.FaceLabels, out.VertexLabels);
 
   // Compact the labels (segments may have vanished above), keeping their order.
+  // Vertices in no face keep -1.
   std::vector<char> used(static_cast<size_t>(nlabels), 0);
-  for (Index l : out.VertexLabels)
-  {
-    used[l] = 1;
-  }
   for (Index l : out.FaceLabels)
   {
     used[l] = 1;
@@ -207,7 +204,7 @@ SegmentLabels LabelFaces(const TriMeshTopology& topo, const VertexSegments& segm
   }
   for (Index& l : out.VertexLabels)
   {
-    l = remap[l];
+    l = l >= 0 ? remap[l] : -1;
   }
   for (Index& l : out.FaceLabels)
   {

@@ -228,6 +228,10 @@ SegmentLabels CutMergeOrder(
   }
   for (Index v = 0; v < static_cast<Index>(fine.VertexLabels.size()); ++v)
   {
+    if (fine.VertexLabels[v] < 0)
+    {
+      continue; // a vertex in no face
+    }
     const Index r = find(fine.VertexLabels[v]);
     if (minVertex[r] < 0)
     {
@@ -262,7 +266,7 @@ SegmentLabels CutMergeOrder(
   out.VertexLabels.reserve(fine.VertexLabels.size());
   for (Index l : fine.VertexLabels)
   {
-    out.VertexLabels.push_back(label[find(l)]);
+    out.VertexLabels.push_back(l >= 0 ? label[find(l)] : -1);
   }
   out.FaceLabels.reserve(fine.FaceLabels.size());
   for (Index l : fine.FaceLabels)

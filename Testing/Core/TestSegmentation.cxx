@@ -177,21 +177,28 @@ void ExpectValidLabels(const TriMeshTopology& topo, const SegmentationResult& r)
   ASSERT_EQ(static_cast<Index>(r.Cost.size()), nv);
   ASSERT_EQ(static_cast<Index>(r.SegmentSeed.size()), k);
   ASSERT_GE(k, 1);
+  // Vertices in no face are in no segment; every segment has faces.
+  for (Index v = 0; v < nv; ++v)
+  {
+    const Index l = r.VertexLabels[v];
+    if (topo.IsIsolated(v))
+    {
+      ASSERT_EQ(l, -1) << "vertex " << v << " is in no face";
+      continue;
+    }
+    ASSERT_GE(l, 0);
+    ASSERT_LT(l, k);
+  }
   std::vector<char> used(static_cast<size_t>(k), 0);
-  for (Index l : r.VertexLabels)
+  for (Index l : r.FaceLabels)
   {
     ASSERT_GE(l, 0);
     ASSERT_LT(l, k);
     used[l] = 1;
   }
-  for (Index l : r.FaceLabels)
-  {
-    ASSERT_GE(l, 0);
-    ASSERT_LT(l, k);
-  }
   for (Index l = 0; l < k; ++l)
   {
-    EXPECT_TRUE(used[l]) << "label " << l << " unused";
+    EXPECT_TRUE(used[l]) << "label " << l << " has no face";
   }
   // Face connectivity per label (union-find over shared edges).
   std::vector<Index> parent(static_cast<size_t>(nf));
@@ -238,7 +245,10 @@ void ExpectValidLabels(const TriMeshTopology& topo, const SegmentationResult& r)
   std::vector<std::set<Index>> vroots(static_cast<size_t>(k));
   for (Index v = 0; v < nv; ++v)
   {
-    vroots[r.VertexLabels[v]].insert(vfind(v));
+    if (r.VertexLabels[v] >= 0)
+    {
+      vroots[r.VertexLabels[v]].insert(vfind(v));
+    }
   }
   for (Index l = 0; l < k; ++l)
   {
@@ -513,23 +523,49 @@ TEST(Segmentation, ComponentsAreSegmentedSeparatelyAndSeedlessOnesGetASegment)
   EXPECT_EQ(d.NumberOfSegments, 3);
 }
 
-TEST(Segmentation, IsolatedVertices)
+TEST(Segmentation, IsolatedVerticesAreInNoSegment)
 {
+  // Scans carry points no face uses. They are no segment of their own: a
+  // count of segments counts parts of the surface.
   Mesh m = meshseg::testing::Icosphere(1.0, 2);
   const Index n = static_cast<Index>(m.V.rows());
-  m.V.conservativeResize(n + 2, 3);
+  m.V.conservativeResize(n + 3, 3);
   m.V.row(n) << 5, 5, 5;
   m.V.row(n + 1) << 6, 6, 6;
+  m.V.row(n + 2) << 0, 0, 0; // inside the sphere, nearer to it than to the others
   const Prepared p = Prepare(m);
-  // One seed on the sphere, one on the first isolated vertex.
-  const SegmentationResult r = SegmentMesh(*p.Topo, m.V, p.Curv, { 0, n });
-  ASSERT_EQ(r.NumberOfSegments, 3);
-  EXPECT_EQ(r.VertexLabels[n], 1);
-  EXPECT_EQ(r.VertexLabels[n + 1], 2);
-  EXPECT_EQ(r.SegmentSeed, (std::vector<Index>{ 0, n, -1 }));
-  for (Index l : r.FaceLabels)
+  Index top = 0, bottom = 0;
+  for (Index v = 0; v < n; ++v)
   {
-    EXPECT_EQ(l, 0);
+    top = m.V(v, 2) > m.V(top, 2) ? v : top;
+    bottom = m.V(v, 2) < m.V(bottom, 2) ? v : bottom;
+  }
+  SegmentationOptions o;
+  o.MergeConcavityThreshold = 0.0; // keep both halves
+  o.MinimumSegmentAreaFraction = 0.0;
+  // A seed given at a vertex in no face grows nothing and makes no segment.
+  const SegmentationResult r = SegmentMesh(*p.Topo, m.V, p.Curv, { top, n, bottom }, o);
+  ExpectValidLabels(*p.Topo, r);
+  ASSERT_EQ(r.NumberOfSegments, 2);
+  EXPECT_EQ(r.SegmentSeed, (std::vector<Index>{ top, bottom }));
+  for (Index v = n; v < n + 3; ++v)
+  {
+    EXPECT_EQ(r.VertexLabels[v], -1);
+  }
+  // The isolated vertices change nothing on the sphere.
+  const Mesh sphere = meshseg::testing::Icosphere(1.0, 2);
+  const Prepared q = Prepare(sphere);
+  const SegmentationResult s = SegmentMesh(*q.Topo, sphere.V, q.Curv, { top, bottom }, o);
+  EXPECT_EQ(s.FaceLabels, r.FaceLabels);
+  EXPECT_EQ(s.VertexLabels, std::vector<Index>(r.VertexLabels.begin(), r.VertexLabels.begin() + n));
+  // Any count of the hierarchy, and the automatic cut, keep them out.
+  for (Index count : { 0, 1, 2 })
+  {
+    SegmentationOptions c;
+    c.NumberOfSegments = count;
+    const SegmentationResult t = SegmentMesh(*p.Topo, m.V, p.Curv, { top, n, bottom }, c);
+    ExpectValidLabels(*p.Topo, t);
+    EXPECT_EQ(t.VertexLabels[n + 1], -1) << "count " << count;
   }
 }
 

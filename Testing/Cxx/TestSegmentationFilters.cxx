@@ -357,12 +357,55 @@ void TestSegmentation()
   onEmpty->SetInputData(empty);
   CHECK(!RunExpectingError(onEmpty), "an empty input is not an error");
 }
+/// Points no face uses (as scans have) are in no segment and change nothing.
+void TestUnusedPoints()
+{
+  vtkSmartPointer<vtkPolyData> mesh = ReadMesh("cup.off");
+  vtkNew<vtkPolyData> withUnused;
+  withUnused->DeepCopy(mesh);
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  const int extra = 40;
+  for (int i = 0; i < extra; ++i)
+  {
+    // Scattered around the cup, none on it and none repeated.
+    withUnused->GetPoints()->InsertNextPoint(std::cos(i) * 3.0, std::sin(i) * 3.0, 0.1 * i);
+  }
+  withUnused->GetPointData()->Initialize();
+  for (const bool clean : { true, false })
+  {
+    vtkNew<vtkMeshSegPointGuidedSegmentation> plain, unused;
+    plain->SetInputData(mesh);
+    unused->SetInputData(withUnused);
+    unused->SetMergeDuplicatePoints(clean);
+    unused->SetRemoveDegenerateFaces(clean);
+    plain->Update();
+    unused->Update();
+    vtkPolyData* a = plain->GetOutput();
+    vtkPolyData* b = unused->GetOutput();
+    const std::string what = clean ? "unused points (cleaning on)" : "unused points (cleaning off)";
+    CHECK(SameValues(a->GetCellData()->GetArray("SegmentId"), b->GetCellData()->GetArray("SegmentId")),
+      what << ": the cells' labels are those of the mesh without them");
+    const int k = CheckLabels(b, b->GetCellData()->GetArray("SegmentId"), what);
+    vtkDataArray* count = b->GetFieldData()->GetArray("NumberOfSegments");
+    CHECK(count && count->GetTuple1(0) == k, what << ": NumberOfSegments counts the cells' segments ("
+        << (count ? count->GetTuple1(0) : -1) << " for " << k << ")");
+    vtkDataArray* points = b->GetPointData()->GetArray("SegmentId");
+    CHECK(points && points->GetNumberOfTuples() == n + extra, what << ": a label for every point");
+    for (vtkIdType p = 0; points && p < n + extra; ++p)
+    {
+      const double expected = p < n ? a->GetPointData()->GetArray("SegmentId")->GetTuple1(p) : -1.0;
+      CHECK(points->GetTuple1(p) == expected, what << ": point " << p << " has label "
+          << points->GetTuple1(p) << ", expected " << expected);
+    }
+  }
+}
 } // namespace
 
 int TestSegmentationFilters(int, char*[])
 {
   TestSeedSelection();
   TestSegmentation();
+  TestUnusedPoints();
   if (MeshSegTestCheck::Failures())
   {
     std::cerr << MeshSegTestCheck::Failures() << " check(s) failed\n";

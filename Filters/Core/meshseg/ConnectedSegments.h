@@ -21,7 +21,8 @@ namespace meshseg
 struct VertexSegments
 {
   /// #V labels 0..k-1: segments of seeds in seed order, then seedless
-  /// segments by their smallest vertex id.
+  /// segments by their smallest vertex id; -1 for a vertex in no face
+  /// (no segment of its own: segments are made of faces).
   std::vector<Index> Labels;
   /// Per label, the index in the seed list of its seed (-1: seedless).
   std::vector<Index> SeedIndex;

@@ -73,8 +73,9 @@
  * Connected components: seeds only grow within their component, so every
  * component is segmented on its own. A component (with faces) that contains
  * no seed becomes one segment of its own (SegmentSeed -1). A vertex that
- * belongs to no face and is no seed forms a segment of its own too (this is
- * the only case where a segment has no faces).
+ * belongs to no face (an unreferenced point, common in scans) is in no
+ * segment: its label is -1, and it does not count in NumberOfSegments.
+ * Every segment has faces.
  *
  * Labels: 0..k-1 without gaps. Segments are numbered in the order of their
  * seeds in the input list; seedless segments follow, ordered by their
@@ -265,7 +266,7 @@ struct SegmentMerge
 /// Result of SegmentMesh.
 struct SegmentationResult
 {
-  std::vector<Index> VertexLabels; ///< #V, 0..k-1, no gaps
+  std::vector<Index> VertexLabels; ///< #V, 0..k-1, no gaps; -1 for a vertex in no face
   std::vector<Index> FaceLabels;   ///< #F, 0..k-1
   /// #V, D(seed, v) of the assignment (before the clustering fixes);
   /// +infinity in seedless components.
