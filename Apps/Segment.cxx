@@ -47,7 +47,7 @@ const std::vector<std::string> FlagOptions = JoinLists({ "--stats" }, Segmentati
 const std::vector<std::string>& SegmentationValuedOptions()
 {
   static const std::vector<std::string> names = { "--max-seeds", "--radius-factor", "--radius",
-    "--agd-sources", "--geodesic", "--seeds", "--threads", "--sample-seeds", "--boundary-rings" };
+    "--agd-sources", "--geodesic", "--seeds", "--threads", "--sample-seeds", "--boundary-rings", "--small-components" };
   return names;
 }
 
@@ -140,6 +140,15 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
       return false;
     }
     filter->SetNumberOfSampleSeeds(static_cast<int>(ints[0]));
+  }
+  if (opt.Has("--small-components"))
+  {
+    if (!ParseNumber(opt.Get("--small-components"), value) || value < 0.0 || value > 0.99)
+    {
+      error = "--small-components must be a number from 0 to 0.99, got '" + opt.Get("--small-components") + "'";
+      return false;
+    }
+    filter->SetSmallComponentAreaFraction(value);
   }
   if (opt.Has("--boundary-rings"))
   {
@@ -278,10 +287,10 @@ int Run(const Args& args, bool segment)
   {
     return Fail(segment ? "usage: meshseg segment INPUT [-o OUT.vtp] [--labels OUT.seg] [--max-seeds N] "
                           "[--radius-factor F | --radius R] [--agd-sources M] [--threads N] [--geodesic exact|heat|dijkstra] "
-                          "[--sample-seeds N] [--segments K] [--boundary-rings N] [--seeds ID,...] [--paper] [--no-merge-points] [--keep-degenerate-faces] "
+                          "[--sample-seeds N] [--small-components F] [--segments K] [--boundary-rings N] [--seeds ID,...] [--paper] [--no-merge-points] [--keep-degenerate-faces] "
                           "[--no-triangulate] [--orient-faces] [--stats]"
                         : "usage: meshseg seeds INPUT [--max-seeds N] [--radius-factor F | --radius R] "
-                          "[--sample-seeds N] [--agd-sources M] [--geodesic exact|heat|dijkstra] -o OUT.vtp [--stats]");
+                          "[--sample-seeds N] [--small-components F] [--agd-sources M] [--geodesic exact|heat|dijkstra] -o OUT.vtp [--stats]");
   }
   vtkNew<vtkMeshSegPointGuidedSegmentation> filter;
   std::string error;

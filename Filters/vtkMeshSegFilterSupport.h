@@ -81,8 +81,8 @@ void SetCurvatureOptions(Filter* f, const meshseg::CurvatureOptions& o)
   f->SetFitLinearTerms(o.FitLinearTerms);
 }
 
-/// Filters with MaximumNumberOfSeeds, Radius, RadiusFactor, CentreRule and
-/// NumberOfSampleSeeds.
+/// Filters with MaximumNumberOfSeeds, Radius, RadiusFactor, CentreRule,
+/// NumberOfSampleSeeds and SmallComponentAreaFraction.
 template <class Filter>
 meshseg::SeedOptions SeedOptionsOf(Filter* f)
 {
@@ -92,6 +92,7 @@ meshseg::SeedOptions SeedOptionsOf(Filter* f)
   o.RadiusFactor = f->GetRadiusFactor();
   o.CentreRule = f->GetCentreRule();
   o.NumberOfSampleSeeds = f->GetNumberOfSampleSeeds();
+  o.SmallComponentAreaFraction = f->GetSmallComponentAreaFraction();
   return o;
 }
 
@@ -103,6 +104,7 @@ void SetSeedOptions(Filter* f, const meshseg::SeedOptions& o)
   f->SetRadiusFactor(o.RadiusFactor);
   f->SetCentreRule(o.CentreRule);
   f->SetNumberOfSampleSeeds(o.NumberOfSampleSeeds);
+  f->SetSmallComponentAreaFraction(o.SmallComponentAreaFraction);
 }
 
 /// Filters with the properties of vtkMeshSegSegmentation.
@@ -176,6 +178,7 @@ void PrintSeedOptions(Filter* f, ostream& os, vtkIndent indent)
   os << indent << "RadiusFactor: " << f->GetRadiusFactor() << "\n";
   os << indent << "CentreRule: " << (f->GetCentreRule() ? "On" : "Off") << "\n";
   os << indent << "NumberOfSampleSeeds: " << f->GetNumberOfSampleSeeds() << "\n";
+  os << indent << "SmallComponentAreaFraction: " << f->GetSmallComponentAreaFraction() << "\n";
 }
 }
 

@@ -109,6 +109,8 @@ public:
   vtkBooleanMacro(CentreRule, bool);
   vtkSetClampMacro(NumberOfSampleSeeds, int, 0, 1000);
   vtkGetMacro(NumberOfSampleSeeds, int);
+  vtkSetClampMacro(SmallComponentAreaFraction, double, 0.0, 0.99);
+  vtkGetMacro(SmallComponentAreaFraction, double);
   /** Seeds given by point id instead of selected (with those of port 1). */
   void AddSeedId(vtkIdType id);
   void RemoveAllSeedIds();
@@ -218,6 +220,7 @@ protected:
   double RadiusFactor = 0.0;
   bool CentreRule = false;
   int NumberOfSampleSeeds = 0;
+  double SmallComponentAreaFraction = 0.0;
   std::vector<vtkIdType> SeedIds;
   int PathMode = 0;
   int LengthTerm = 0;

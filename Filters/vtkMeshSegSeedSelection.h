@@ -105,6 +105,20 @@ public:
 
   ///@{
   /**
+   * Meshes of several connected components: each component gets its seeds
+   * as if it were alone (MaximumNumberOfSeeds and NumberOfSampleSeeds per
+   * component), except that a component with less than this fraction of
+   * the mesh's area (the eyes and buttons of a character, the debris of a
+   * scan) gets exactly one seed, so one segment. 0 to 0.99; 0: every
+   * component is segmented. Default:
+   * meshseg::SeedOptions::SmallComponentAreaFraction (0.01).
+   */
+  vtkSetClampMacro(SmallComponentAreaFraction, double, 0.0, 0.99);
+  vtkGetMacro(SmallComponentAreaFraction, double);
+  ///@}
+
+  ///@{
+  /**
    * How AverageGeodesicDistance / FeaturePoint are computed when the input
    * lacks them (see vtkMeshSegFeaturePoints): FeaturePointMode ALL or
    * SAMPLED, the number of samples, and the geodesic method EXACT, HEAT or
@@ -158,6 +172,7 @@ protected:
   double RadiusFactor = 0.0;
   bool CentreRule = false;
   int NumberOfSampleSeeds = 0;
+  double SmallComponentAreaFraction = 0.0;
   int FeaturePointMode = 0;
   int NumberOfSamples = 0;
   int GeodesicMethod = 0;

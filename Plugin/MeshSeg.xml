@@ -340,6 +340,12 @@
         <IntRangeDomain name="range" min="0" max="1000" />
         <Documentation>Beyond the paper: farthest-point samples added after the paper's seeds (at most one per 40 faces), so that the segmentation starts from an over-segmentation that its merging reduces. 0: the paper's seeds only.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SmallComponentAreaFraction" label="Small Component Area Fraction"
+                            command="SetSmallComponentAreaFraction" number_of_elements="1"
+                            default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.99" />
+        <Documentation>Meshes of several pieces: each piece gets its seeds as if it were alone, except that a piece with less than this fraction of the mesh's area (eyes, buttons, the debris of a scan) gets one seed, so one segment. 0: every piece is segmented.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="FeaturePointMode" label="Feature Point Mode"
                          command="SetFeaturePointMode" number_of_elements="1" default_values="1"
                          panel_visibility="advanced">
@@ -374,6 +380,7 @@
         <Property name="Radius" />
         <Property name="CentreRule" />
         <Property name="NumberOfSampleSeeds" />
+        <Property name="SmallComponentAreaFraction" />
       </PropertyGroup>
       <PropertyGroup label="Distance Function">
         <Property name="FeaturePointMode" />
@@ -595,6 +602,12 @@
         <IntRangeDomain name="range" min="0" max="1000" />
         <Documentation>Beyond the paper: farthest-point samples added after the paper's seeds (at most one per 40 faces), so that the segmentation starts from an over-segmentation that its merging reduces. 0: the paper's seeds only.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SmallComponentAreaFraction" label="Small Component Area Fraction"
+                            command="SetSmallComponentAreaFraction" number_of_elements="1"
+                            default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.99" />
+        <Documentation>Meshes of several pieces: each piece gets its seeds as if it were alone, except that a piece with less than this fraction of the mesh's area (eyes, buttons, the debris of a scan) gets one seed, so one segment. 0: every piece is segmented.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="FeaturePointMode" label="Feature Point Mode"
                          command="SetFeaturePointMode" number_of_elements="1" default_values="1"
                          panel_visibility="advanced">
@@ -725,6 +738,7 @@
         <Property name="Radius" />
         <Property name="CentreRule" />
         <Property name="NumberOfSampleSeeds" />
+        <Property name="SmallComponentAreaFraction" />
       </PropertyGroup>
       <PropertyGroup label="Feature Points and Curvature">
         <Property name="FeaturePointMode" />

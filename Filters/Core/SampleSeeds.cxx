@@ -15,38 +15,6 @@ namespace meshseg
 namespace
 {
 
-/// The share of `count` of each component: in proportion to `area`,
-/// largest remainders first (ties by label); components without area get 0.
-std::vector<int> Shares(const std::vector<double>& area, int count)
-{
-  const double total = std::accumulate(area.begin(), area.end(), 0.0);
-  std::vector<int> share(area.size(), 0);
-  if (!(total > 0.0) || count <= 0)
-  {
-    return share;
-  }
-  std::vector<std::pair<double, std::size_t>> remainder;
-  int given = 0;
-  for (std::size_t c = 0; c < area.size(); ++c)
-  {
-    const double exact = count * area[c] / total;
-    share[c] = static_cast<int>(std::floor(exact));
-    given += share[c];
-    remainder.emplace_back(exact - share[c], c);
-  }
-  std::stable_sort(remainder.begin(), remainder.end(),
-    [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (std::size_t k = 0; given < count && k < remainder.size(); ++k)
-  {
-    if (area[remainder[k].second] > 0.0)
-    {
-      ++share[remainder[k].second];
-      ++given;
-    }
-  }
-  return share;
-}
-
 /// Lexicographic order of the positions of vertices a and b.
 bool PositionLess(const Points& V, Index a, Index b)
 {
@@ -63,7 +31,7 @@ bool PositionLess(const Points& V, Index a, Index b)
 } // namespace
 
 void AddSampleSeeds(const TriMeshTopology& topo, const Points& V, int count, SeedResult& seeds,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, double smallComponentAreaFraction)
 {
   if (count < 0)
   {
@@ -72,20 +40,22 @@ void AddSampleSeeds(const TriMeshTopology& topo, const Points& V, int count, See
   const Index nv = topo.NumVertices();
   const Index nc = topo.NumComponents();
   const std::vector<Index>& comp = topo.VertexComponents();
-  std::vector<double> area(static_cast<std::size_t>(nc), 0.0);
-  for (Index v = 0; v < nv; ++v)
-  {
-    area[comp[v]] += topo.VertexAreas()[v];
-  }
-  std::vector<int> share = Shares(area, count);
+  // Each component its own count, as if it were alone: a body is not
+  // starved of samples by the small pieces around it (eyes, buttons).
   std::vector<Index> faces(static_cast<std::size_t>(nc), 0);
+  std::vector<double> area(static_cast<std::size_t>(nc), 0.0);
+  double totalArea = 0.0;
   for (Index f = 0; f < topo.NumFaces(); ++f)
   {
     ++faces[topo.FaceComponents()[f]];
+    area[topo.FaceComponents()[f]] += topo.FaceAreas()[f];
+    totalArea += topo.FaceAreas()[f];
   }
+  std::vector<int> share(static_cast<std::size_t>(nc), 0);
   for (Index c = 0; c < nc; ++c)
   {
-    share[c] = static_cast<int>(std::min<Index>(share[c], faces[c] / FacesPerSampleSeed));
+    const bool small = area[c] < smallComponentAreaFraction * totalArea;
+    share[c] = small ? 0 : static_cast<int>(std::min<Index>(count, faces[c] / FacesPerSampleSeed));
   }
   if (std::accumulate(share.begin(), share.end(), 0) == 0)
   {

@@ -59,6 +59,11 @@ void ValidateOptions(const SeedOptions& o)
     throw Error("SelectSeeds: CentreCurvatureFloor must be finite and >= 0 (got " +
       std::to_string(o.CentreCurvatureFloor) + ")");
   }
+  if (!(o.SmallComponentAreaFraction >= 0.0 && o.SmallComponentAreaFraction < 1.0))
+  {
+    throw Error("SelectSeeds: SmallComponentAreaFraction must be in [0, 1) (got " +
+      std::to_string(o.SmallComponentAreaFraction) + ")");
+  }
   if (o.NumberOfSampleSeeds < 0)
   {
     throw Error("SelectSeeds: NumberOfSampleSeeds must be >= 0 (got " +
@@ -72,6 +77,7 @@ struct ComponentRun
   Index Label = -1;
   double Area = 0.0;
   double Size = 0.0; // D_c
+  bool Small = false; // below SmallComponentAreaFraction: one seed only
   Index Centre = -1;
   Index NumCandidates = 0;
   std::vector<Index> Sequence; // basic point, then lucky points
@@ -302,7 +308,8 @@ ComponentRun ComponentSequence(Index c, const Index* b, const Index* e, const Po
 
 /// The budget: basic points by decreasing component area (ties by label),
 /// then lucky points by decreasing score (ties by label, then selection
-/// order), MaximumNumberOfSeeds in all. Returns the seeds taken per run.
+/// order), MaximumNumberOfSeeds per component. Returns the seeds taken per
+/// run.
 std::vector<Index> ApplyBudget(
   const std::vector<ComponentRun>& runs, const SeedOptions& options, SeedResult& out)
 {
@@ -318,17 +325,11 @@ std::vector<Index> ApplyBudget(
   std::stable_sort(order.begin(), order.end(),
     [&runs](size_t a, size_t b) { return runs[a].Area > runs[b].Area; });
   std::vector<Index> taken(runs.size(), 0); // seeds kept per run
-  int used = 0;
   for (size_t r : order)
   {
-    if (used >= M)
-    {
-      break;
-    }
-    out.Seeds.push_back(runs[r].Sequence[0]);
+    out.Seeds.push_back(runs[r].Sequence[0]); // M >= 1, and a small component's only seed
     out.Roles.push_back(SeedRole::Basic);
     taken[r] = 1;
-    ++used;
   }
   struct Entry
   {
@@ -360,14 +361,13 @@ std::vector<Index> ApplyBudget(
   });
   for (const Entry& en : lucky)
   {
-    if (used >= M)
+    if (taken[en.Run] >= M || runs[en.Run].Small)
     {
-      break;
+      continue;
     }
     out.Seeds.push_back(runs[en.Run].Sequence[en.Pos]);
     out.Roles.push_back(SeedRole::Lucky);
     ++taken[en.Run];
-    ++used;
   }
   return taken;
 }
@@ -390,7 +390,7 @@ void ApplyCentreRule(const TriMeshTopology& topo, const Points& V,
   bool needCurvature = false;
   for (size_t r = 0; r < runs.size(); ++r)
   {
-    needCurvature = needCurvature || (taken[r] > 0 && !isSeed[runs[r].Centre]);
+    needCurvature = needCurvature || (taken[r] > 0 && !runs[r].Small && !isSeed[runs[r].Centre]);
   }
   // The given curvatures, else fitted here (only when the rule needs them).
   std::vector<double> fitted;
@@ -417,7 +417,7 @@ void ApplyCentreRule(const TriMeshTopology& topo, const Points& V,
       centreSeeds.push_back(run.Centre); // vacuously separated (see Seeds.h)
       continue;
     }
-    if (taken[r] == 0 || isSeed[run.Centre])
+    if (taken[r] == 0 || run.Small || isSeed[run.Centre])
     {
       continue;
     }
@@ -525,6 +525,15 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
     out.Centres.push_back(runs.back().Centre);
     out.NumberOfCandidates += runs.back().NumCandidates;
   }
+  double totalArea = 0.0;
+  for (const ComponentRun& run : runs)
+  {
+    totalArea += run.Area;
+  }
+  for (ComponentRun& run : runs)
+  {
+    run.Small = run.Area < options.SmallComponentAreaFraction * totalArea;
+  }
   ReportProgress(progress, 0.3);
 
   const std::vector<Index> taken = ApplyBudget(runs, options, out);
@@ -540,7 +549,7 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
     {
       sub = [&progress](double x) { return progress(0.95 + 0.05 * x); };
     }
-    AddSampleSeeds(topo, V, options.NumberOfSampleSeeds, out, sub);
+    AddSampleSeeds(topo, V, options.NumberOfSampleSeeds, out, sub, options.SmallComponentAreaFraction);
   }
   ReportProgress(progress, 1.0);
   return out;

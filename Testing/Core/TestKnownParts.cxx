@@ -159,6 +159,68 @@ TEST(KnownParts, ToyAnimalSevenParts)
   EXPECT_LE(s.WithCount, 0.05);
 }
 
+/// The toy animal as a character made of many pieces: two eyes beside its
+/// head and 28 buttons in two rows along its back, 30 small spheres that
+/// touch nothing. Truth: the animal's seven parts, then one per sphere.
+Mesh ManyPieceCharacter(const Mesh& animal, std::vector<int>& truth)
+{
+  Mesh m = animal;
+  truth = TruthLabels(animal, AnimalParts);
+  int label = 7;
+  const auto add = [&](const Eigen::Vector3d& centre, double radius) {
+    const Mesh piece = Icosphere(radius, 2, centre);
+    m = Concatenate(m, piece);
+    truth.insert(truth.end(), static_cast<std::size_t>(piece.F.rows()), label++);
+  };
+  for (double y : { -0.2, 0.2 })
+  {
+    add({ 2.27, y, 0.7 }, 0.05); // eyes, in front of the head (x <= 2.2)
+  }
+  for (double y : { -0.25, 0.25 })
+  {
+    for (int i = 0; i < 14; ++i)
+    {
+      // Over the body ellipsoid (1.4, 0.7, 0.6), 0.1 above its surface.
+      const double x = -0.9 + 1.8 * i / 13.0;
+      const double z = 0.6 * std::sqrt(1.0 - x * x / (1.4 * 1.4) - y * y / (0.7 * 0.7)) + 0.1;
+      add({ x, y, z }, 0.04);
+    }
+  }
+  return m;
+}
+
+// A character made of many pieces: the small ones do not take the body's
+// seeds (each is one segment), and the body keeps its seven parts.
+TEST(KnownParts, ManyPieceCharacterKeepsItsBodyParts)
+{
+  Mesh animal;
+  ASSERT_TRUE(LoadOFF(RepositoryDataFile("animal.off"), animal));
+  std::vector<int> truth;
+  const Mesh m = ManyPieceCharacter(animal, truth);
+  const Scores s = Segment(m, truth, 37, "toy animal with 30 small pieces");
+  EXPECT_EQ(s.AutomaticSegments, 37);
+  EXPECT_TRUE(s.AutomaticDistinct);
+  EXPECT_TRUE(s.WithCountDistinct);
+  EXPECT_LE(s.Automatic, 0.05);
+  EXPECT_LE(s.WithCount, 0.05);
+  // The body alone, against its seven parts.
+  const PipelineResult r = RunPipeline(m.V, m.F);
+  const std::vector<Index> body(r.Segmentation.FaceLabels.begin(), r.Segmentation.FaceLabels.begin() + animal.F.rows());
+  const std::vector<int> bodyTruth(truth.begin(), truth.begin() + animal.F.rows());
+  EXPECT_LE(RandError(animal, body, bodyTruth), 0.05);
+  EXPECT_TRUE(PartsInDistinctSegments(body, bodyTruth));
+  // Each small piece one seed: the seeds of the body are those of the
+  // animal alone.
+  const PipelineResult alone = RunPipeline(animal.V, animal.F);
+  Index bodySeeds = 0;
+  for (Index v : r.Seeds.Seeds)
+  {
+    bodySeeds += v < animal.V.rows() ? 1 : 0;
+  }
+  EXPECT_EQ(bodySeeds, static_cast<Index>(alone.Seeds.Seeds.size()));
+  EXPECT_EQ(r.Seeds.Seeds.size(), alone.Seeds.Seeds.size() + 30);
+}
+
 // What holds for the others today: the cup asked for 2 is body and handle,
 // and a sphere with k arms comes out in its k + 1 parts without being told
 // k.

@@ -106,28 +106,50 @@ TEST(SampleSeeds, DistinctAndDeterministic)
   EXPECT_TRUE(std::equal(c.Seeds.begin(), c.Seeds.end(), a.Seeds.begin()));
 }
 
-// The count is shared out by area: a sphere of radius 2 has four times the
-// area of one of radius 1, so it gets 8 of 10 samples.
-TEST(SampleSeeds, SharedByComponentArea)
+// Each component gets the count of its own, as if it were alone: the
+// sphere of radius 1 as many samples as the one of radius 2 (four times its
+// area), the same ones as alone. A component below the small-component
+// fraction gets none.
+TEST(SampleSeeds, EachComponentItsOwnCount)
 {
-  const Mesh m = Concatenate(Icosphere(1.0, 3), Icosphere(2.0, 3, Eigen::Vector3d(5, 0, 0)));
+  const Mesh one = Icosphere(1.0, 3);
+  const Mesh m = Concatenate(one, Icosphere(2.0, 3, Eigen::Vector3d(5, 0, 0)));
   const TriMeshTopology topo(m.V, m.F);
   const Points& V = m.V;
   SeedResult seeds = OneSeed(0);
   AddSampleSeeds(topo, V, 10, seeds);
-  ASSERT_EQ(seeds.Seeds.size(), 11u);
+  ASSERT_EQ(seeds.Seeds.size(), 21u);
   int small = 0, large = 0;
+  std::vector<Index> onFirst = { 0 };
   for (std::size_t k = 1; k < seeds.Seeds.size(); ++k)
   {
-    (topo.VertexComponents()[seeds.Seeds[k]] == topo.VertexComponents()[0] ? small : large)++;
+    const bool first = topo.VertexComponents()[seeds.Seeds[k]] == topo.VertexComponents()[0];
+    (first ? small : large)++;
+    if (first)
+    {
+      onFirst.push_back(seeds.Seeds[k]);
+    }
   }
-  EXPECT_EQ(small, 2);
-  EXPECT_EQ(large, 8);
+  EXPECT_EQ(small, 10);
+  EXPECT_EQ(large, 10);
+  const TriMeshTopology alone(one.V, one.F);
+  SeedResult aloneSeeds = OneSeed(0);
+  AddSampleSeeds(alone, one.V, 10, aloneSeeds);
+  EXPECT_EQ(aloneSeeds.Seeds, onFirst);
+  // Area pi against 4 pi: below a fraction 0.25 of the total (5 pi), the
+  // small sphere gets nothing; the large one its 10.
+  SeedResult some = OneSeed(0);
+  AddSampleSeeds(topo, V, 10, some, {}, 0.25);
+  ASSERT_EQ(some.Seeds.size(), 11u);
+  for (std::size_t k = 1; k < some.Seeds.size(); ++k)
+  {
+    EXPECT_NE(topo.VertexComponents()[some.Seeds[k]], topo.VertexComponents()[0]);
+  }
 }
 
 // A component without a seed starts from its centre when there is one, else
 // from its smallest vertex id farthest from nothing (every distance
-// infinite): either way it gets its share.
+// infinite): either way it gets its count.
 TEST(SampleSeeds, ComponentWithoutSeed)
 {
   const Mesh m = TwoDisjointSpheres(3);
@@ -137,14 +159,22 @@ TEST(SampleSeeds, ComponentWithoutSeed)
   SeedResult seeds = OneSeed(0);
   seeds.Centres = { first + 5 };
   AddSampleSeeds(topo, V, 5, seeds);
-  ASSERT_EQ(seeds.Seeds.size(), 6u);
-  // Area 4 pi against pi: 4 samples on the first sphere, 1 on the second,
-  // which is its centre.
-  EXPECT_EQ(seeds.Seeds.back(), first + 5);
+  ASSERT_EQ(seeds.Seeds.size(), 11u);
+  // Five samples on each sphere; the second sphere's first is its centre.
+  std::vector<Index> second;
+  for (Index v : seeds.Seeds)
+  {
+    if (v >= first)
+    {
+      second.push_back(v);
+    }
+  }
+  ASSERT_EQ(second.size(), 5u);
+  EXPECT_EQ(second.front(), first + 5);
 
   SeedResult noCentre = OneSeed(0);
   AddSampleSeeds(topo, V, 5, noCentre);
-  ASSERT_EQ(noCentre.Seeds.size(), 6u);
+  ASSERT_EQ(noCentre.Seeds.size(), 11u);
   EXPECT_GE(noCentre.Seeds.back(), first);
 }
 

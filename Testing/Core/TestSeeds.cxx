@@ -293,52 +293,77 @@ TEST(Seeds, SelectionBruteForce)
   }
 }
 
-// Several components: each has its own centre; the budget is shared by the
-// global greedy; without budget pressure the result per component equals
-// that of the component alone.
+// Several components: each has its own centre and its own budget, so that
+// each gets the seeds it would get alone (with the same feature points),
+// whatever the budget; basic points first, the larger component's first.
 TEST(Seeds, Components)
 {
   const ArmShape a = SphereWithArms(5), b = SphereWithArms(6);
   Mesh m = Concatenate(a.M, b.M);
   m.V.bottomRows(b.M.V.rows()).rowwise() += Eigen::RowVector3d(10, 0, 0);
   const Index na = static_cast<Index>(a.M.V.rows());
-  SeedOptions big = Paper; // 11 arms in all: more than the default budget
+  SeedOptions big = Paper;
   big.MaximumNumberOfSeeds = 20;
   const Pipeline p = RunPipeline(m, big);
   ASSERT_EQ(p.S.Centres.size(), 2u);
   EXPECT_LT(p.S.Centres[0], na);
   EXPECT_GE(p.S.Centres[1], na);
-  int inA = 0, inB = 0;
-  for (Index v : p.S.Seeds)
-  {
-    (v < na ? inA : inB)++;
-  }
-  EXPECT_EQ(inA, 6);
-  EXPECT_EQ(inB, 7);
-  // Budget 4: both basic points (the larger component first), then the two
-  // best lucky points over both components; centres come on top.
-  SeedOptions o = Paper;
-  o.MaximumNumberOfSeeds = 4;
   const TriMeshTopology topo(m.V, m.F);
-  const SeedResult r = SelectSeeds(topo, m.V, p.FP.AverageGeodesicDistance, p.FP.FeaturePoint, o);
-  int basic = 0, lucky = 0;
-  for (SeedRole x : r.Roles)
-  {
-    basic += x == SeedRole::Basic;
-    lucky += x == SeedRole::Lucky;
-  }
-  EXPECT_EQ(basic, 2);
-  EXPECT_EQ(lucky, 2);
-  EXPECT_LE(r.Seeds.size(), 4u + 2u);
   const double areaA = MeshArea(a.M), areaB = MeshArea(b.M);
-  EXPECT_EQ(r.Seeds[0] < na, areaA > areaB);
-  // Budget 1: only the larger component gets a seed.
-  o.MaximumNumberOfSeeds = 1;
-  const SeedResult one = SelectSeeds(topo, m.V, p.FP.AverageGeodesicDistance, p.FP.FeaturePoint, o);
+  // Component c alone, with the feature points computed on the whole mesh.
+  const auto alone = [&](int c, const SeedOptions& o) {
+    const Mesh& piece = c == 0 ? a.M : b.M;
+    const Index first = c == 0 ? 0 : na, n = static_cast<Index>(piece.V.rows());
+    Points V = m.V.middleRows(first, n);
+    const TriMeshTopology t(V, piece.F);
+    const std::vector<double> agd(p.FP.AverageGeodesicDistance.begin() + first,
+      p.FP.AverageGeodesicDistance.begin() + first + n);
+    const std::vector<unsigned char> fp(p.FP.FeaturePoint.begin() + first, p.FP.FeaturePoint.begin() + first + n);
+    std::set<Index> seeds;
+    for (Index v : SelectSeeds(t, V, agd, fp, o).Seeds)
+    {
+      seeds.insert(v + first);
+    }
+    return seeds;
+  };
+  for (int budget : { 20, 4, 1 })
+  {
+    SeedOptions o = Paper;
+    o.MaximumNumberOfSeeds = budget;
+    const SeedResult r = SelectSeeds(topo, m.V, p.FP.AverageGeodesicDistance, p.FP.FeaturePoint, o);
+    std::set<Index> inA, inB;
+    int basic = 0;
+    for (std::size_t i = 0; i < r.Seeds.size(); ++i)
+    {
+      (r.Seeds[i] < na ? inA : inB).insert(r.Seeds[i]);
+      basic += r.Roles[i] == SeedRole::Basic;
+    }
+    EXPECT_EQ(inA, alone(0, o)) << "budget " << budget;
+    EXPECT_EQ(inB, alone(1, o)) << "budget " << budget;
+    EXPECT_EQ(basic, 2);
+    EXPECT_EQ(r.Roles[0], SeedRole::Basic);
+    EXPECT_EQ(r.Roles[1], SeedRole::Basic);
+    EXPECT_EQ(r.Seeds[0] < na, areaA > areaB);
+    if (budget == 20)
+    {
+      EXPECT_EQ(inA.size(), 6u); // five arms and the body
+      EXPECT_EQ(inB.size(), 7u);
+    }
+  }
+  // A component under SmallComponentAreaFraction of the mesh gets one seed.
+  SeedOptions small = Paper;
+  small.SmallComponentAreaFraction = std::max(areaA, areaB) / (areaA + areaB) - 1e-9;
+  const SeedResult one = SelectSeeds(topo, m.V, p.FP.AverageGeodesicDistance, p.FP.FeaturePoint, small);
+  std::set<Index> inSmaller;
   for (Index v : one.Seeds)
   {
-    EXPECT_EQ(v < na, areaA > areaB);
+    if ((v < na) == (areaA < areaB))
+    {
+      inSmaller.insert(v);
+    }
   }
+  EXPECT_EQ(inSmaller.size(), 1u);
+  EXPECT_EQ(one.Seeds.size(), 1u + alone(areaA < areaB ? 1 : 0, Paper).size());
   // A component without candidates gets its centre (rule on) or nothing.
   std::vector<unsigned char> f = p.FP.FeaturePoint;
   std::fill(f.begin(), f.begin() + na, 0);

@@ -18,9 +18,10 @@
  * is the vertex of its component farthest from every seed and sample so far
  * (ties by position, so that the samples do not depend on the vertices'
  * numbering); a component without a seed starts from its centre.
- * Each component with faces gets a share of the count in proportion to its
- * area (largest remainders, ties by component label), at most one sample
- * per FacesPerSampleSeed of its faces.
+ * Each component with faces gets the count of its own, as if it were alone
+ * (a body is not starved of samples by the eyes and buttons around it), at
+ * most one sample per FacesPerSampleSeed of its faces; a component smaller
+ * than SeedOptions::SmallComponentAreaFraction of the mesh gets none.
  */
 #ifndef meshseg_SampleSeeds_h
 #define meshseg_SampleSeeds_h
@@ -41,19 +42,21 @@ namespace meshseg
 constexpr Index FacesPerSampleSeed = 40;
 
 /**
- * Appends `count` farthest-point samples to `seeds` (role SeedRole::Sample),
- * shared out among the components with faces (see SampleSeeds.h). Fewer on
- * a component with fewer than FacesPerSampleSeed faces per sample, or with
- * fewer vertices than its share.
+ * Appends `count` farthest-point samples per component with faces to
+ * `seeds` (role SeedRole::Sample; see SampleSeeds.h). Fewer on a component
+ * with fewer than FacesPerSampleSeed faces per sample, or with fewer
+ * vertices than the count; none on a small component.
  * @param topo      the mesh topology.
  * @param V         the vertex positions (for ties).
- * @param count     the number of samples (>= 0).
+ * @param count     the number of samples per component (>= 0).
  * @param seeds     the seeds so far (Seeds, Roles, Centres); the samples are
  *                  appended.
  * @param progress  optional; returning false throws meshseg::Aborted.
+ * @param smallComponentAreaFraction  components with less than this
+ *                  fraction of the mesh's area get no samples.
  */
 void AddSampleSeeds(const TriMeshTopology& topo, const Points& V, int count, SeedResult& seeds,
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, double smallComponentAreaFraction = 0.0);
 
 } // namespace meshseg
 

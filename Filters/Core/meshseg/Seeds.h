@@ -44,21 +44,21 @@
  * diagonal it is invariant under rotation (and numbering), and it is defined
  * per component so that each component is treated as an object of its own.
  *
- * Seed budget over several components (MaximumNumberOfSeeds = M): a global
- * greedy. First the basic points of the components, largest component area
- * first (ties by component label), while the budget lasts; then, one at a
- * time, the lucky point with the largest score min_{s in S_c} ||t - s||
- * over all components (each component measured against its own seeds; ties
- * by component label). Because a component's scores never increase, this is
- * the same as running every component on its own and keeping the M best
- * entries of the merged sequences. A component that receives no seed from the
- * budget (more components than M) gets no seed at all, not even its centre.
- * The centre seeds come on top of M, as in the paper (the threshold stops the
- * lucky-point loop, then the centre rule is applied): the result has at most
- * M + (number of components) seeds. A component without candidates gets its
- * centre as its only seed when CentreRule is on (it is vacuously "in a
- * different component from each seed").
- *
+ * Several components (the paper's meshes have one): each component is
+ * given its seeds as if it were alone, MaximumNumberOfSeeds = M basic and
+ * lucky points each, so that small pieces (eyes, buttons, teeth) cannot use
+ * up the budget of the body they belong to. A component with less than
+ * SmallComponentAreaFraction of the mesh's area gets exactly one seed (its
+ * basic point, or its centre when it has no candidate) and so exactly one
+ * segment. The basic points come first in the list, largest component area
+ * first (ties by component label), then the lucky points by decreasing
+ * score min_{s in S_c} ||t - s|| over all components (each component
+ * measured against its own seeds; ties by component label). The centre
+ * seeds come on top of M, as in the paper (the threshold stops the
+ * lucky-point loop, then the centre rule is applied). A component without
+ * candidates gets its centre as its only seed when CentreRule is on (it is
+ * vacuously "in a different component from each seed").
+
  * Centre rule test (the paper does not say how "different component" is
  * decided). v_c is separated from a seed s when every surface path between
  * them crosses concave bending of at least CentreConcavity radians:
@@ -110,8 +110,8 @@ enum class SeedRole : int
 /// Options of SelectSeeds (defaults documented per field).
 struct SeedOptions
 {
-  /// Budget of basic + lucky seeds over all components (>= 1), shared by a
-  /// global greedy (see Seeds.h); centre seeds come on top. Default 10: on
+  /// Budget of basic + lucky seeds of each connected component (>= 1; see
+  /// Seeds.h); centre seeds come on top. Default 10: on
   /// the 38 PSB meshes the mean |#seeds - median human part count| is 2.30
   /// with (RadiusFactor 0.1, 10), 2.57 with (0.1, 15), 2.93 with (0.1, 20);
   /// larger budgets mostly add seeds on meshes with many small features
@@ -135,13 +135,21 @@ struct SeedOptions
   double CentreCurvatureFloor = 2.0;
   /**
    * Beyond the paper: farthest-point samples added after the other seeds
-   * (SampleSeeds.h), shared among the components by area, so that the
+   * (SampleSeeds.h), that many on each connected component, so that the
    * segmentation starts from an over-segmentation that its merging reduces
    * (SegmentationOptions::MergeConcavityThreshold, MergeNeckRatio). Must be
    * >= 0; 0: the paper's seeds only. Default 32 (see SampleSeeds.h and
    * Documentation/PaperMapping.md for the measurements).
    */
   int NumberOfSampleSeeds = 32;
+  /**
+   * A connected component with less than this fraction of the mesh's area
+   * gets one seed and no samples: it is one segment, as the eyes, teeth and
+   * buttons of a character made of many pieces, or the debris of a scan,
+   * are one part each to a person. In [0, 1); 0: every component is
+   * segmented. Default 0.01. Single-component meshes do not depend on it.
+   */
+  double SmallComponentAreaFraction = 0.01;
 
   /// The paper's seeds only (NumberOfSampleSeeds 0), else the defaults.
   static SeedOptions PaperLiteral();
