@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Render.h"
 
+#include "vtkMeshSegSegmentColors.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -22,21 +24,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 namespace meshsegapp
 {
-namespace
-{
-/// A qualitative palette (12 distinct, light enough for shading).
-const double Palette[][3] = { { 0.894, 0.102, 0.110 }, { 0.216, 0.494, 0.722 },
-  { 0.302, 0.686, 0.290 }, { 0.596, 0.306, 0.639 }, { 1.000, 0.498, 0.000 },
-  { 1.000, 0.850, 0.200 }, { 0.651, 0.337, 0.157 }, { 0.969, 0.506, 0.749 },
-  { 0.400, 0.761, 0.647 }, { 0.553, 0.627, 0.796 }, { 0.651, 0.847, 0.329 },
-  { 0.600, 0.600, 0.600 } };
-constexpr int PaletteSize = sizeof(Palette) / sizeof(Palette[0]);
-}
-
 vtkSmartPointer<vtkImageData> RenderToImage(vtkPolyData* mesh, const RenderOptions& options, std::string& error)
 {
   vtkNew<vtkPolyDataMapper> mapper;
@@ -66,21 +56,9 @@ vtkSmartPointer<vtkImageData> RenderToImage(vtkPolyData* mesh, const RenderOptio
     vtkNew<vtkLookupTable> lut;
     if (options.Categorical)
     {
-      std::set<long long> values;
-      for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
-      {
-        values.insert(static_cast<long long>(std::llround(array->GetComponent(i, 0))));
-      }
-      lut->IndexedLookupOn();
-      lut->SetNumberOfTableValues(static_cast<vtkIdType>(values.size()));
-      int k = 0;
-      for (long long v : values)
-      {
-        const double* c = Palette[k % PaletteSize];
-        lut->SetTableValue(k, c[0], c[1], c[2], 1.0);
-        lut->SetAnnotation(vtkVariant(v), std::to_string(v));
-        ++k;
-      }
+      // Distinct colours, never shared by neighbouring segments, grey only
+      // for -1 (in no segment).
+      vtkMeshSegSegmentColors::BuildLookupTable(mesh, array, lut);
     }
     else
     {

@@ -14,6 +14,7 @@ set(classes
   vtkMeshSegOFFReader
   vtkMeshSegPointGuidedSegmentation
   vtkMeshSegSeedSelection
+  vtkMeshSegSegmentColors
   vtkMeshSegSegmentation
   vtkMeshSegSegmentationMetrics
   )

@@ -1,7 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegPluginBehavior.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkLookupTable.h"
+#include "vtkMeshSegSegmentColors.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkVariant.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkProcessModule.h"
@@ -32,9 +41,9 @@ constexpr double SettingsPriority = 0.5;
 // that array, ".array_lookup_tables.<array>.<property>" sets its properties
 // (vtkSMTransferFunctionManager::GetColorTransferFunction; ParaView 5.11 does
 // not take the Annotations property from there, see OnPropertyModified).
-// Paired has 11 colours, none of them white (KAAMS starts with white, the
-// colour of an unsegmented mesh): enough for the default 10 seeds plus a
-// centre.
+// SegmentId's preset makes its map categorical; AnnotateSegmentIds then
+// replaces the preset's colours with those of vtkMeshSegSegmentColors (22,
+// no grey, neighbours never alike), the same as `meshseg render`.
 const char* const CategoricalSettings = R"json({
   "standard_presets": {
     "SegmentId": "Brewer Qualitative Paired",
@@ -74,10 +83,55 @@ bool IsSeedsPort(vtkSMProxy* producer, unsigned int port)
       std::strcmp(name, "MeshSegSeedSelection") == 0);
 }
 
+// The colour of each label lo..hi: vtkMeshSegSegmentColors' colouring of
+// the data when it is in this process (the built-in session: neighbouring
+// segments differ), else its palette in label order (a remote server: the
+// first 22 segments differ).
+std::vector<double> SegmentColors(vtkSMSourceProxy* producer, unsigned int port, int association,
+  long long lo, long long hi)
+{
+  std::vector<double> rgb;
+  auto* algorithm = vtkAlgorithm::SafeDownCast(producer->GetClientSideObject());
+  auto* data = algorithm && static_cast<int>(port) < algorithm->GetNumberOfOutputPorts()
+    ? vtkPolyData::SafeDownCast(algorithm->GetOutputDataObject(static_cast<int>(port)))
+    : nullptr;
+  vtkDataArray* labels = nullptr;
+  if (data && association == vtkDataObject::FIELD_ASSOCIATION_CELLS)
+  {
+    labels = data->GetCellData()->GetArray("SegmentId");
+  }
+  else if (data && association == vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    labels = data->GetPointData()->GetArray("SegmentId");
+  }
+  vtkNew<vtkLookupTable> colouring;
+  const bool local = labels && vtkMeshSegSegmentColors::BuildLookupTable(data, labels, colouring);
+  for (long long v = lo; v <= hi; ++v)
+  {
+    double c[4] = { 0.0, 0.0, 0.0, 1.0 };
+    const vtkIdType index = local ? colouring->GetAnnotatedValueIndex(vtkVariant(v)) : -1;
+    if (index >= 0)
+    {
+      colouring->GetTableValue(index, c);
+    }
+    else if (v < 0)
+    {
+      vtkMeshSegSegmentColors::GetNoSegmentColor(c);
+    }
+    else
+    {
+      vtkMeshSegSegmentColors::GetColor(static_cast<int>(v), c);
+    }
+    rgb.insert(rgb.end(), c, c + 3);
+  }
+  return rgb;
+}
+
 // Makes the annotations of the colour map exactly the labels in the range of
 // the representation's SegmentId array (labels are 0..k-1, -1 for cells off
 // the surface), so that the legend lists the segments (a preset may bring
-// annotations of its own). Texts already given to these labels are kept.
+// annotations of its own), in the colours of SegmentColors. Texts already
+// given to these labels are kept.
 void AnnotateSegmentIds(vtkSMProxy* repr, vtkSMProxy* lut)
 {
   vtkSMPropertyHelper input(repr, "Input");
@@ -121,6 +175,9 @@ void AnnotateSegmentIds(vtkSMProxy* repr, vtkSMProxy* lut)
     annotations.Set(i++, std::to_string(label.first).c_str());
     annotations.Set(i++, label.second.c_str());
   }
+  const std::vector<double> rgb =
+    SegmentColors(producer, input.GetOutputPort(), colorArray.GetInputArrayAssociation(), lo, hi);
+  vtkSMPropertyHelper(lut, "IndexedColors").Set(rgb.data(), static_cast<unsigned int>(rgb.size()));
   lut->UpdateVTKObjects();
 }
 

@@ -9,7 +9,7 @@ import os
 import sys
 
 import numpy as np
-from meshseg import vtkMeshSegOFFReader, vtkMeshSegPointGuidedSegmentation
+from meshseg import vtkMeshSegOFFReader, vtkMeshSegPointGuidedSegmentation, vtkMeshSegSegmentColors
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkLookupTable
 from vtkmodules.vtkIOImage import vtkPNGWriter
@@ -34,15 +34,9 @@ print("%d faces, %d segments, faces per segment: %s" % (len(labels), k, np.binco
 with open(os.path.join(out, "animal.seg"), "w") as f:
     f.write("".join("%d\n" % label for label in labels))
 
-# One colour per segment (a categorical lookup table).
-colours = [(0.89, 0.10, 0.11), (0.22, 0.49, 0.72), (0.30, 0.69, 0.29), (0.60, 0.31, 0.64),
-           (1.00, 0.50, 0.00), (1.00, 1.00, 0.20), (0.65, 0.34, 0.16), (0.97, 0.51, 0.75)]
+# One colour per segment (an indexed lookup table, neighbours never alike).
 lut = vtkLookupTable()
-lut.IndexedLookupOn()
-lut.SetNumberOfTableValues(k)
-for s in range(k):
-    lut.SetTableValue(s, *colours[s % len(colours)], 1.0)
-    lut.SetAnnotation(s, "segment %d" % s)
+vtkMeshSegSegmentColors.BuildLookupTable(segments, segments.GetCellData().GetArray("SegmentId"), lut)
 
 mapper = vtkPolyDataMapper()
 mapper.SetInputData(segments)

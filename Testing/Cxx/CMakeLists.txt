@@ -7,6 +7,7 @@ vtk_add_test_cxx(MeshSegFiltersCxxTests tests
   TestSegmentationFilters.cxx,NO_VALID
   TestDistributedMesh.cxx,NO_VALID
   TestConcurrentFilters.cxx,NO_VALID
+  TestSegmentColors.cxx,NO_VALID
   TestOFFReaderRender.cxx
   TestCurvaturesRender.cxx
   TestGeodesicDistanceRender.cxx

@@ -6,14 +6,17 @@
 #define MeshSegTestRender_h
 
 #include "vtkMeshSegOFFReader.h"
+#include "vtkMeshSegSegmentColors.h"
 
 #include "vtkActor.h"
 #include "vtkAlgorithm.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkGlyph3D.h"
 #include "vtkSphereSource.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
@@ -70,19 +73,10 @@ inline int RenderAndCompare(int argc, char* argv[], vtkAlgorithm* filter, const 
   mapper->SetScalarModeToUsePointFieldData();
   if (categorical)
   {
-    // Labels lo..hi, each its own colour, from cell data.
-    const double palette[][3] = { { 0.894, 0.102, 0.110 }, { 0.216, 0.494, 0.722 },
-      { 0.302, 0.686, 0.290 }, { 0.596, 0.306, 0.639 }, { 1.000, 0.498, 0.000 },
-      { 1.000, 0.850, 0.200 }, { 0.651, 0.337, 0.157 }, { 0.969, 0.506, 0.749 },
-      { 0.400, 0.761, 0.647 }, { 0.553, 0.627, 0.796 }, { 0.651, 0.847, 0.329 },
-      { 0.600, 0.600, 0.600 } };
-    const int n = static_cast<int>(hi - lo) + 1;
-    lut->SetNumberOfTableValues(n);
-    for (int i = 0; i < n; ++i)
-    {
-      const double* c = palette[i % 12];
-      lut->SetTableValue(i, c[0], c[1], c[2], 1.0);
-    }
+    // Cell labels, in the colours users see (meshseg render, the plugin).
+    filter->Update();
+    vtkPolyData* out = vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0));
+    vtkMeshSegSegmentColors::BuildLookupTable(out, out->GetCellData()->GetArray(array), lut);
     mapper->SetScalarModeToUseCellFieldData();
   }
   if (array)
@@ -91,6 +85,7 @@ inline int RenderAndCompare(int argc, char* argv[], vtkAlgorithm* filter, const 
   }
   mapper->SetLookupTable(lut);
   mapper->SetScalarRange(lo, hi);
+  mapper->SetUseLookupTableScalarRange(categorical);
   mapper->SetScalarVisibility(array != nullptr);
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
