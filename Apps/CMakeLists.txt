@@ -6,6 +6,7 @@ add_executable(meshseg
   BenchmarkReport.cxx
   Evaluate.cxx
   MeshIO.cxx
+  PLYStrips.cxx
   Render.cxx
   Segment.cxx)
 target_link_libraries(meshseg PRIVATE

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MeshIO.h"
 
+#include "PLYStrips.h"
+
 #include "Commands.h"
 
 #include "vtkMeshSegOFFReader.h"
@@ -173,6 +175,33 @@ std::string Extension(const std::string& path)
   return ext;
 }
 
+namespace
+{
+/// VTK's PLY reader for faces in a `face` element, the strips reader for a
+/// `tristrips` element; any other file is refused with what it holds.
+vtkSmartPointer<vtkPolyData> ReadPLY(const std::string& path, std::string& error)
+{
+  PLYHeader header;
+  if (!ReadPLYHeader(path, header, error))
+  {
+    return nullptr;
+  }
+  if (header.Find("face"))
+  {
+    vtkNew<vtkPLYReader> r;
+    r->SetFileName(path.c_str());
+    return RunReader(r, path, error);
+  }
+  if (header.Find("tristrips"))
+  {
+    return ReadPLYTriangleStrips(path, header, error);
+  }
+  error = "'" + path + "' has no faces: its elements are " + header.Describe() +
+    "; faces are read from an element 'face' or 'tristrips'";
+  return nullptr;
+}
+}
+
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& error)
 {
   if (!std::ifstream(path))
@@ -189,9 +218,7 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& erro
   }
   if (ext == "ply")
   {
-    vtkNew<vtkPLYReader> r;
-    r->SetFileName(path.c_str());
-    return RunReader(r, path, error);
+    return ReadPLY(path, error);
   }
   if (ext == "obj")
   {

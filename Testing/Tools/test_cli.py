@@ -110,6 +110,90 @@ if rc == 0 and os.path.exists(seg_labels):
     check(len(pairs) == len(set(forward)) == len(set(backward)), "reversed face order gives the same segments, reversed")
 else:
     check(False, "segment on the reversed mesh " + err.strip())
+# Readers: PLY faces stored as triangle strips (a `tristrips` element, as
+# scans often are), binary, give the labels of the same triangles stored as
+# faces, in strip order; a PLY file without faces names what it holds.
+import struct
+verts = [tuple(float(x) for x in l.split()[:3]) for l in lines[2:2 + nv]]
+tris = [[int(x) for x in l.split()[1:4]] for l in lines[2 + nv:2 + nv + nf]]
+strip_ply = os.path.join(tmp, "animal-strips.ply")
+indices = [i for t in tris for i in t + [-1]]
+with open(strip_ply, "wb") as f:
+    f.write(("ply\nformat binary_little_endian 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+             "property float z\nelement tristrips 1\nproperty list int int vertex_indices\nend_header\n" % nv).encode())
+    for v in verts:
+        f.write(struct.pack("<3f", *v))
+    f.write(struct.pack("<i", len(indices)) + struct.pack("<%di" % len(indices), *indices))
+face_ply = os.path.join(tmp, "animal-faces.ply")
+with open(face_ply, "wb") as f:
+    f.write(("ply\nformat binary_little_endian 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+             "property float z\nelement face %d\nproperty list uchar int vertex_indices\nend_header\n" % (nv, nf)).encode())
+    for v in verts:
+        f.write(struct.pack("<3f", *v))
+    for t in tris:
+        f.write(struct.pack("<B3i", 3, *t))
+labels_of = {}
+for name, path in (("strips", strip_ply), ("faces", face_ply)):
+    out_seg = os.path.join(tmp, "animal-%s.seg" % name)
+    rc, out, err = run("segment", path, "--labels", out_seg)
+    check(rc == 0, "segment a PLY file of " + name + " " + err.strip())
+    if rc == 0:
+        with open(out_seg) as f:
+            labels_of[name] = f.read()
+check(len(labels_of) == 2 and labels_of["strips"] == labels_of["faces"] and
+      len(labels_of["faces"].split()) == nf, "PLY triangle strips give the labels of the same faces, in order")
+# One strip over a grid, its rows joined by repeated vertices: 2 n m
+# triangles, the joins left out, all turned the same way as the first.
+n, m = 6, 4
+strip = []
+for j in range(m):
+    row = [k for i in range(n + 1) for k in (j * (n + 1) + i, (j + 1) * (n + 1) + i)]
+    if strip:
+        strip += [strip[-1], row[0]]  # degenerate join
+    strip += row
+grid_ply = os.path.join(tmp, "grid-strip.ply")
+with open(grid_ply, "w") as f:
+    f.write("ply\nformat ascii 1.0\nelement vertex %d\nproperty double x\nproperty double y\nproperty double z\n"
+            "element tristrips 1\nproperty list int int vertex_indices\nend_header\n" % ((n + 1) * (m + 1)))
+    for j in range(m + 1):
+        for i in range(n + 1):
+            f.write("%d %d 0\n" % (i, j))
+    f.write("%d %s\n" % (len(strip), " ".join(map(str, strip))))
+g = info(grid_ply)
+check(g is not None and g["triangles"] == 2 * n * m == g["cells"], "a grid strip with joins: 2 n m triangles")
+grid_stl = os.path.join(tmp, "grid-strip.stl")
+rc, out, err = run("convert", grid_ply, "-o", grid_stl)  # ASCII, one normal per facet
+normals = set()
+if rc == 0:
+    with open(grid_stl) as f:
+        normals = {tuple(float(x) for x in l.split()[2:5]) for l in f if l.strip().startswith("facet normal")}
+check(rc == 0 and len(normals) == 1, "every triangle of the strip turned the same way: %s %s" % (normals, err.strip()))
+rc, out, err = run("segment", grid_ply, "--stats")
+check(rc == 0 and json.loads(out)["faces"] == 2 * n * m, "a grid strip segments " + err.strip())
+cloud = os.path.join(tmp, "cloud.ply")
+with open(cloud, "w") as f:
+    f.write("ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+            "element range_grid 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 1 1\n0\n")
+rc, out, err = run("segment", cloud, "--stats")
+check(rc != 0 and "range_grid" in err and "no faces" in err, "a PLY file without faces names its elements: " + err.strip())
+# OBJ with groups, materials and texture coordinates: every face read, in order.
+obj_file = os.path.join(tmp, "animal-groups.obj")
+with open(obj_file, "w") as f:
+    f.write("mtllib animal.mtl\n")
+    for v in verts:
+        f.write("v %r %r %r\nvt 0.5 0.5\n" % v)
+    for k, t in enumerate(tris):
+        if k % 1000 == 0:
+            f.write("g part%d\nusemtl material%d\n" % (k // 1000, k // 1000))
+        f.write("f %d/%d %d/%d %d/%d\n" % tuple(x for i in t for x in (i + 1, i + 1)))
+with open(os.path.join(tmp, "animal.mtl"), "w") as f:
+    f.write("".join("newmtl material%d\nKd 0.8 0.8 0.8\n" % i for i in range(nf // 1000 + 1)))
+obj_seg = os.path.join(tmp, "animal-groups.seg")
+rc, out, err = run("segment", obj_file, "--labels", obj_seg)
+check(rc == 0, "segment an OBJ file with groups and materials " + err.strip())
+if rc == 0 and "faces" in labels_of:
+    with open(obj_seg) as f:
+        check(f.read() == labels_of["faces"], "the OBJ file's labels are those of the same faces")
 # Determinism: the same labels twice, and with one thread or three.
 runs = []
 for threads in ("1", "3", "0"):
