@@ -273,6 +273,25 @@ void TriMeshTopology::Orient(const Points& V, const Triangles& F)
   std::vector<Index> patch(NumF, -1);
   std::vector<Index> queue;
   queue.reserve(NumF);
+  // Whether the open patch of `faces` is a closed surface with holes: its
+  // boundary edges shorter in all than the square root of its area.
+  const auto closedWithHoles = [&](const std::vector<Index>& faces) {
+    double area = 0.0, rim = 0.0;
+    for (Index f : faces)
+    {
+      const Eigen::RowVector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+      area += 0.5 * (b - a).cross(c - a).norm();
+      for (int k = 0; k < 3; ++k)
+      {
+        const Index e = FaceEdge(f, k);
+        if (EdgeFaces(e).size() == 1)
+        {
+          rim += (V.row(EdgeVerts[e][0]) - V.row(EdgeVerts[e][1])).norm();
+        }
+      }
+    }
+    return rim * rim < area;
+  };
   Index numPatches = 0;
   for (Index seed = 0; seed < NumF; ++seed)
   {
@@ -319,17 +338,34 @@ void TriMeshTopology::Orient(const Points& V, const Triangles& F)
         }
       }
     }
-    // Closed patch: make it face outward (positive signed volume). The volume
-    // is taken relative to the first vertex of the seed face for accuracy.
-    if (closed)
+    // A closed patch faces outward: positive signed volume, taken relative
+    // to the first vertex of the seed face for accuracy (any origin gives
+    // the volume). An open patch keeps the file's orientation, unless it is
+    // a closed surface with holes (a scan): its rims shorter in all than the
+    // square root of its area (a flat disc's are 3.5 times that, a
+    // hemisphere's 2.5). Such a patch faces away from its centroid
+    // (positive volume of the cones from it), outward whatever the file
+    // says: a scan stored inside out had every fold concave, and none of
+    // its segments merged.
+    const bool withHoles = !closed && closedWithHoles(queue);
+    if (closed || withHoles)
     {
-      const Eigen::RowVector3d o = V.row(OFaces(seed, 0));
+      Eigen::RowVector3d origin = V.row(OFaces(seed, 0));
+      if (withHoles)
+      {
+        origin.setZero();
+        for (Index f : queue)
+        {
+          origin += V.row(OFaces(f, 0)) + V.row(OFaces(f, 1)) + V.row(OFaces(f, 2));
+        }
+        origin /= 3.0 * static_cast<double>(queue.size());
+      }
       double vol = 0.0;
       for (Index f : queue)
       {
-        const Eigen::Vector3d p0 = (V.row(OFaces(f, 0)) - o).transpose();
-        const Eigen::Vector3d p1 = (V.row(OFaces(f, 1)) - o).transpose();
-        const Eigen::Vector3d p2 = (V.row(OFaces(f, 2)) - o).transpose();
+        const Eigen::Vector3d p0 = (V.row(OFaces(f, 0)) - origin).transpose();
+        const Eigen::Vector3d p1 = (V.row(OFaces(f, 1)) - origin).transpose();
+        const Eigen::Vector3d p2 = (V.row(OFaces(f, 2)) - origin).transpose();
         vol += p0.dot(p1.cross(p2));
       }
       if (vol < 0.0)

@@ -159,6 +159,41 @@ TEST(KnownParts, ToyAnimalSevenParts)
   EXPECT_LE(s.WithCount, 0.05);
 }
 
+/// `m` without the faces whose centres are within `radius` of `centres`.
+Mesh WithHoles(const Mesh& m, const std::vector<Eigen::Vector3d>& centres, double radius)
+{
+  std::vector<Eigen::Vector3d> points;
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+  {
+    points.push_back(m.V.row(v).transpose());
+  }
+  std::vector<Eigen::Vector3i> faces;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+  {
+    const Eigen::Vector3d c = (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))).transpose() / 3.0;
+    if (std::none_of(centres.begin(), centres.end(), [&](const Eigen::Vector3d& h) { return (c - h).norm() < radius; }))
+    {
+      faces.push_back(m.F.row(f).transpose());
+    }
+  }
+  return MakeMesh(points, faces);
+}
+
+// A scan has holes, and its file may store it inside out (as Data/animal.off
+// is): the open surface is turned outward, and the parts are found.
+TEST(KnownParts, ToyAnimalWithHolesSevenParts)
+{
+  Mesh animal;
+  ASSERT_TRUE(LoadOFF(RepositoryDataFile("animal.off"), animal));
+  const Mesh m = WithHoles(animal, { { 0.0, 0.0, 0.6 }, { -0.5, 0.7, 0.0 }, { 0.5, 0.0, -0.6 } }, 0.15);
+  ASSERT_LT(m.F.rows(), animal.F.rows());
+  const Scores s = Segment(m, TruthLabels(m, AnimalParts), 7, "toy animal with three holes");
+  EXPECT_EQ(s.AutomaticSegments, 7);
+  EXPECT_TRUE(s.AutomaticDistinct);
+  EXPECT_LE(s.Automatic, 0.05);
+  EXPECT_LE(s.WithCount, 0.05);
+}
+
 /// The toy animal as a character made of many pieces: two eyes beside its
 /// head and 28 buttons in two rows along its back, 30 small spheres that
 /// touch nothing. Truth: the animal's seven parts, then one per sphere.

@@ -275,6 +275,42 @@ TEST(Topology, OpenSurfaceConsistentOrientation)
   EXPECT_TRUE(out == 0 || in == 0) << out << " " << in;
 }
 
+TEST(Topology, ClosedSurfaceWithHolesFacesOutward)
+{
+  // A sphere stored inside out with holes, as scans may be: outward, from
+  // either orientation and with either face first. (An open sheet, the
+  // cylinder above, a cap, keeps the file's orientation.)
+  const Mesh sphere = Icosphere(1.0, 3);
+  Mesh holed = sphere;
+  std::vector<Eigen::Vector3i> kept;
+  for (Index f = 0; f < sphere.F.rows(); ++f)
+  {
+    const Eigen::RowVector3d mid =
+      (sphere.V.row(sphere.F(f, 0)) + sphere.V.row(sphere.F(f, 1)) + sphere.V.row(sphere.F(f, 2))) / 3.0;
+    const bool inHole = (mid - Eigen::RowVector3d(0, 0, 1)).norm() < 0.25 || (mid - Eigen::RowVector3d(1, 0, 0)).norm() < 0.15;
+    if (!inHole)
+    {
+      kept.push_back(sphere.F.row(f).transpose());
+    }
+  }
+  holed.F.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  for (std::size_t f = 0; f < kept.size(); ++f)
+  {
+    holed.F.row(static_cast<Eigen::Index>(f)) = kept[f].transpose();
+  }
+  for (const Mesh& m : { holed, ReverseFaces(holed), RandomlyFlipFaces(holed, 4) })
+  {
+    TriMeshTopology t(m.V, m.F);
+    ASSERT_FALSE(t.IsComponentClosed(0));
+    for (Index f = 0; f < t.NumFaces(); ++f)
+    {
+      const Triangles& o = t.OrientedFaces();
+      const Eigen::RowVector3d mid = (m.V.row(o(f, 0)) + m.V.row(o(f, 1)) + m.V.row(o(f, 2))) / 3.0;
+      ASSERT_GT(t.FaceNormals().row(f).dot(mid), 0.0) << "face " << f;
+    }
+  }
+}
+
 TEST(Topology, Areas)
 {
   const Mesh m = PlanarGrid(7, 5, 2.0, 3.0, 0.3, true, 4);

@@ -61,7 +61,14 @@ struct IndexRange
  * 1 and 2 swapped). Non-manifold edges do not propagate orientation, so a
  * component may consist of several independently oriented "patches". A patch
  * without boundary or non-manifold edges is closed; it is then flipped as a
- * whole if its signed volume is negative, so that normals point outward. On a
+ * whole if its signed volume is negative, so that normals point outward. An
+ * open patch keeps the orientation of its first face, unless it is a closed
+ * surface with holes (a scan): the total length of its boundary edges is
+ * below the square root of its area (a flat disc's is 3.5 times that, a
+ * hemisphere's 2.5). Such a patch is flipped as a whole if the signed
+ * volume of the cones from its centroid (the mean of its faces' corners) to
+ * its faces is negative, so that it faces outward whatever the file's
+ * orientation. On a
  * non-orientable patch (e.g. a Moebius strip) the traversal keeps the first
  * orientation it assigns; IsOrientable() reports the conflict.
  */
