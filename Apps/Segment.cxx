@@ -47,7 +47,7 @@ const std::vector<std::string> FlagOptions = JoinLists({ "--stats" }, Segmentati
 const std::vector<std::string>& SegmentationValuedOptions()
 {
   static const std::vector<std::string> names = { "--max-seeds", "--radius-factor", "--radius",
-    "--agd-sources", "--geodesic", "--seeds", "--threads", "--sample-seeds", "--boundary-rings", "--small-components" };
+    "--agd-sources", "--geodesic", "--seeds", "--threads", "--sample-seeds", "--boundary-rings", "--small-components", "--smooth" };
   return names;
 }
 
@@ -140,6 +140,16 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
       return false;
     }
     filter->SetNumberOfSampleSeeds(static_cast<int>(ints[0]));
+  }
+  if (opt.Has("--smooth"))
+  {
+    if (!ParseIdList(opt.Get("--smooth"), ints) || ints.size() != 1 || ints[0] < -1 || ints[0] > 10000)
+    {
+      error = "--smooth must be -1 (automatic), 0 (off) or a number of steps up to 10000, got '" +
+        opt.Get("--smooth") + "'";
+      return false;
+    }
+    filter->SetSmoothingIterations(static_cast<int>(ints[0]));
   }
   if (opt.Has("--small-components"))
   {
@@ -260,6 +270,10 @@ std::string StatsJson(vtkPolyData* input, vtkPolyData* result, bool segments, do
   {
     os << ", \"segments\": " << counts.Segments;
   }
+  if (vtkDataArray* smoothing = result->GetFieldData()->GetArray("SmoothingIterations"))
+  {
+    os << ", \"smoothing_iterations\": " << smoothing->GetTuple1(0);
+  }
   os << ", \"seconds\": {\"read\": " << readSeconds;
   for (const auto& stage : StageSeconds(result))
   {
@@ -287,7 +301,7 @@ int Run(const Args& args, bool segment)
   {
     return Fail(segment ? "usage: meshseg segment INPUT [-o OUT.vtp] [--labels OUT.seg] [--max-seeds N] "
                           "[--radius-factor F | --radius R] [--agd-sources M] [--threads N] [--geodesic exact|heat|dijkstra] "
-                          "[--sample-seeds N] [--small-components F] [--segments K] [--boundary-rings N] [--seeds ID,...] [--paper] [--no-merge-points] [--keep-degenerate-faces] "
+                          "[--sample-seeds N] [--small-components F] [--smooth N] [--segments K] [--boundary-rings N] [--seeds ID,...] [--paper] [--no-merge-points] [--keep-degenerate-faces] "
                           "[--no-triangulate] [--orient-faces] [--stats]"
                         : "usage: meshseg seeds INPUT [--max-seeds N] [--radius-factor F | --radius R] "
                           "[--sample-seeds N] [--small-components F] [--agd-sources M] [--geodesic exact|heat|dijkstra] -o OUT.vtp [--stats]");

@@ -9,7 +9,7 @@
 // Usage:
 //   MeshSegEvaluatePSB [--data DIR] [--ids 1,2,...] [--quiet]
 //                      [--max-seeds N] [--seed-radius R] [--sample-seeds N]
-//                      [--subdivide K] [--config SPEC]...
+//                      [--subdivide K] [--noise S] [--smooth N] [--config SPEC]...
 // DIR defaults to $MESHSEG_SHARED_DIR/data/psb (else ../shared/data/psb).
 // SPEC is "base[,key=value]...", base = default | paper, keys:
 //   path=sp|cw  length=printed|scaled  convexity=mean|si|dihedral
@@ -26,6 +26,11 @@
 // --subdivide K: every mesh is refined K times by 1-to-4 midpoint subdivision
 // first (x 4^K faces; the human labels are copied to the child faces), for
 // timing at large sizes and as a resolution check.
+// --noise S: Gaussian noise of S mean edge lengths added to every vertex
+// coordinate first (seeded by the model id: the same noise on every run).
+// --smooth N: PipelineOptions::SmoothingIterations (default -1: automatic,
+// with --noise-threshold T and --noise-smoothing S for its threshold and
+// steps per squared noise estimate).
 #include "meshseg/Pipeline.h"
 #include "meshseg/SegmentationMetrics.h"
 #include "meshseg/Topology.h"
@@ -38,6 +43,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -160,6 +166,28 @@ std::vector<int> Subdivided(std::vector<int> labels, int times)
   return labels;
 }
 
+/// Gaussian noise of `sigma` mean edge lengths on each coordinate of every
+/// vertex, the same for a model on every run (seeded by its id).
+void AddNoise(testing::Mesh& mesh, double sigma, const std::string& id)
+{
+  const TriMeshTopology topo(mesh.V, mesh.F);
+  double h = 0.0;
+  for (Index e = 0; e < topo.NumEdges(); ++e)
+  {
+    h += topo.EdgeLength(e);
+  }
+  h /= std::max<Index>(topo.NumEdges(), 1);
+  std::mt19937 rng(static_cast<unsigned>(std::stoul(id)) * 2654435761u);
+  std::normal_distribution<double> noise(0.0, sigma * h);
+  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      mesh.V(v, k) += noise(rng);
+    }
+  }
+}
+
 struct Arguments
 {
   std::string DataDir = testing::SharedDataDir() + "/data/psb";
@@ -167,6 +195,7 @@ struct Arguments
   std::vector<std::string> Ids;
   bool Quiet = false;
   int Subdivide = 0;
+  double Noise = 0.0;
   PipelineOptions Pipeline;
 };
 
@@ -216,6 +245,22 @@ Arguments ParseArguments(int argc, char** argv)
     else if (arg == "--subdivide")
     {
       a.Subdivide = std::stoi(next());
+    }
+    else if (arg == "--noise")
+    {
+      a.Noise = std::stod(next());
+    }
+    else if (arg == "--smooth")
+    {
+      a.Pipeline.SmoothingIterations = std::stoi(next());
+    }
+    else if (arg == "--noise-threshold")
+    {
+      a.Pipeline.NoiseThreshold = std::stod(next());
+    }
+    else if (arg == "--noise-smoothing")
+    {
+      a.Pipeline.NoiseSmoothingScale = std::stod(next());
     }
     else if (arg == "--quiet")
     {
@@ -283,6 +328,10 @@ int main(int argc, char** argv)
     for (int k = 0; k < args.Subdivide; ++k)
     {
       mesh = testing::SubdivideMidpoint(mesh); // face f -> faces 4f .. 4f+3
+    }
+    if (args.Noise > 0.0)
+    {
+      AddNoise(mesh, args.Noise, m.Id);
     }
     nFaces[mi] = static_cast<int>(mesh.F.rows());
     PipelineOptions po = args.Pipeline;

@@ -9,6 +9,9 @@
 #include "meshseg/Topology.h"
 
 #include "vtkDataSet.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -51,6 +54,7 @@ vtkMeshSegPointGuidedSegmentation::vtkMeshSegPointGuidedSegmentation()
   this->GeodesicMethod = vtkMeshSegInternal::FromCore(defaults.FeaturePoints.Method);
   vtkMeshSegInternal::SetSeedOptions(this, defaults.Seeds);
   vtkMeshSegInternal::SetSegmentationOptions(this, defaults.Segmentation);
+  this->SmoothingIterations = defaults.SmoothingIterations;
 }
 
 //------------------------------------------------------------------------------
@@ -92,6 +96,7 @@ void vtkMeshSegPointGuidedSegmentation::SetToPaperLiteral()
   paper.NumberOfSegments = this->NumberOfSegments;
   vtkMeshSegInternal::SetSegmentationOptions(this, paper);
   this->SetNumberOfSampleSeeds(meshseg::SeedOptions::PaperLiteral().NumberOfSampleSeeds);
+  this->SetSmoothingIterations(0); // the paper measures the mesh as it is
 }
 
 //------------------------------------------------------------------------------
@@ -134,6 +139,7 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
     this->FeaturePointMode, this->NumberOfSamples, this->GeodesicMethod, this->NumberOfThreads);
   options.Seeds = vtkMeshSegInternal::SeedOptionsOf(this);
   options.Segmentation = vtkMeshSegInternal::SegmentationOptionsOf(this);
+  options.SmoothingIterations = this->SmoothingIterations;
   std::string error;
   if (!vtkMeshSegInternal::GivenMeshPoints(
         this->PreparedMesh(), this->SeedIds, input, picked, options.UserSeeds, error))
@@ -156,12 +162,15 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
   {
     try
     {
+      // The geometry the stages measured (smoothed or not).
+      const meshseg::Points& measured = cache->Result.SmoothingIterations > 0
+        ? cache->Result.SmoothedPoints
+        : this->PreparedMesh().V;
       if (!cache->Topology)
       {
-        cache->Topology =
-          std::make_unique<meshseg::TriMeshTopology>(this->PreparedMesh().V, this->PreparedMesh().F);
+        cache->Topology = std::make_unique<meshseg::TriMeshTopology>(measured, this->PreparedMesh().F);
       }
-      meshseg::RecutSegmentation(*cache->Topology, this->PreparedMesh().V, cache->Result.Segmentation,
+      meshseg::RecutSegmentation(*cache->Topology, measured, cache->Result.Segmentation,
         cache->Result.Seeds.Seeds, options.Segmentation);
     }
     catch (const std::exception& e)
@@ -212,6 +221,10 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
   }
   vtkMeshSegInternal::AddSeedArrays(output, seedsOutput, r.Seeds);
   vtkMeshSegInternal::AddSegmentArrays(output, r.Segmentation);
+  vtkNew<vtkIntArray> smoothing;
+  smoothing->SetName("SmoothingIterations");
+  smoothing->InsertNextValue(r.SmoothingIterations);
+  output->GetFieldData()->AddArray(smoothing);
   const double total =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (reuse)
@@ -247,6 +260,7 @@ void vtkMeshSegPointGuidedSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   vtkMeshSegInternal::PrintSeedOptions(this, os, indent);
   os << indent << "SeedIds: " << this->SeedIds.size() << "\n";
   vtkMeshSegInternal::PrintSegmentationOptions(this, os, indent);
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
 }
 
 //------------------------------------------------------------------------------

@@ -117,6 +117,22 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Beyond the paper, for noisy meshes (scans): every stage measures the
+   * geometry after this many Taubin smoothing steps; the output keeps the
+   * input's points, and its faces carry the labels. -1 (the default):
+   * automatic, steps only when the mesh measures as noisy (see
+   * meshseg::PipelineOptions::SmoothingIterations and Smoothing.h; clean
+   * meshes get none, so their results do not change); 0: off; 1 to 10000
+   * steps. The point arrays (curvatures, SegmentCost, ...) describe the
+   * smoothed geometry. Field array SmoothingIterations holds the steps
+   * applied.
+   */
+  vtkSetClampMacro(SmoothingIterations, int, -1, 10000);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+  ///@{
   /** Segmentation (see vtkMeshSegSegmentation; meshseg::SegmentationOptions). */
   vtkSetClampMacro(PathMode, int, SHORTEST_PATH_THEN_COST, COST_AS_EDGE_WEIGHT);
   vtkGetMacro(PathMode, int);
@@ -221,6 +237,7 @@ protected:
   bool CentreRule = false;
   int NumberOfSampleSeeds = 0;
   double SmallComponentAreaFraction = 0.0;
+  int SmoothingIterations = -1;
   std::vector<vtkIdType> SeedIds;
   int PathMode = 0;
   int LengthTerm = 0;

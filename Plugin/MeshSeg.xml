@@ -571,6 +571,12 @@
         <IntRangeDomain name="range" min="0" max="100" />
         <Documentation>0: automatic. K: exactly K segments (one per connected component at least), cut from the merge hierarchy kept in the output (the slider goes to 100; the filter takes up to 10000). Changing only this re-executes at once: the curvature, geodesics, seeds and assignment of the last run are reused.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SmoothingIterations" label="Smoothing Iterations"
+                         command="SetSmoothingIterations" number_of_elements="1" default_values="-1"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="-1" max="10000" />
+        <Documentation>Beyond the paper, for noisy meshes (scans): the steps of Taubin smoothing of the geometry every stage measures (the output keeps its points). -1: automatic, only on a mesh that measures as noisy; 0: off.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SeedIds" label="Seed Point Ids"
                          command="AddSeedId" clean_command="RemoveAllSeedIds"
                          repeat_command="1" number_of_elements_per_command="1"
@@ -730,6 +736,7 @@
       <OutputPort name="Seeds" index="1" />
       <PropertyGroup label="Segments">
         <Property name="NumberOfSegments" />
+        <Property name="SmoothingIterations" />
       </PropertyGroup>
       <PropertyGroup label="Seeds">
         <Property name="SeedIds" />

@@ -28,6 +28,7 @@ set(meshseg_core_sources
   SegmentAssignment.cxx
   Seeds.cxx
   Segmentation.cxx
+  Smoothing.cxx
   SegmentationMetrics.cxx
   ShortestPaths.cxx
   Topology.cxx

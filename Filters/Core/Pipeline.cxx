@@ -2,8 +2,11 @@
 #include "meshseg/Pipeline.h"
 
 #include "meshseg/Geodesic.h"
+#include "meshseg/Smoothing.h"
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +55,16 @@ SeedResult GivenSeeds(const std::vector<Index>& ids, Index numVertices)
 
 } // namespace
 
+int SmoothingIterationsFor(const TriMeshTopology& topo, const Points& V, const PipelineOptions& options)
+{
+  if (options.SmoothingIterations >= 0)
+  {
+    return options.SmoothingIterations;
+  }
+  const double noise = EstimateNoise(topo, V);
+  return noise > options.NoiseThreshold ? static_cast<int>(std::ceil(options.NoiseSmoothingScale * noise * noise)) : 0;
+}
+
 PipelineResult RunPipeline(
   const Points& V, const Triangles& F, const PipelineOptions& options, const ProgressCallback& progress)
 {
@@ -59,20 +72,34 @@ PipelineResult RunPipeline(
   PipelineResult r;
   ReportProgress(progress, 0.0);
   const auto t0 = Clock::now();
-  const TriMeshTopology topo(V, F);
+  // The geometry every stage measures: the input's, or its smoothing
+  // (Smoothing.h) on a noisy mesh; the faces, and so the labels, are the
+  // input's either way.
+  std::optional<TriMeshTopology> input(std::in_place, V, F);
+  const int iterations = SmoothingIterationsFor(*input, V, options);
+  std::optional<TriMeshTopology> measured;
+  if (iterations > 0)
+  {
+    r.SmoothedPoints = TaubinSmooth(*input, V, iterations, SubRange(progress, 0.0, 0.05));
+    input.reset();
+    measured.emplace(r.SmoothedPoints, F);
+  }
+  r.SmoothingIterations = iterations;
+  const Points& G = iterations > 0 ? r.SmoothedPoints : V;
+  const TriMeshTopology& topo = iterations > 0 ? *measured : *input;
   const auto t1 = Clock::now();
   ReportProgress(progress, 0.05);
-  r.Curvature = ComputeCurvatures(topo, V, options.Curvature, SubRange(progress, 0.05, 0.15));
+  r.Curvature = ComputeCurvatures(topo, G, options.Curvature, SubRange(progress, 0.05, 0.15));
   const auto t2 = Clock::now();
   auto t3 = t2;
   std::vector<Index> seeds;
   if (options.UserSeeds.empty())
   {
-    GeodesicSolver solver(topo, V, F, options.FeaturePoints.Method, options.FeaturePoints.NumberOfThreads);
+    GeodesicSolver solver(topo, G, F, options.FeaturePoints.Method, options.FeaturePoints.NumberOfThreads);
     r.FeaturePoints =
-      ComputeFeaturePoints(solver, V, options.FeaturePoints, SubRange(progress, 0.15, 0.75));
+      ComputeFeaturePoints(solver, G, options.FeaturePoints, SubRange(progress, 0.15, 0.75));
     t3 = Clock::now();
-    r.Seeds = SelectSeeds(topo, V, r.FeaturePoints.AverageGeodesicDistance,
+    r.Seeds = SelectSeeds(topo, G, r.FeaturePoints.AverageGeodesicDistance,
       r.FeaturePoints.FeaturePoint, options.Seeds, SubRange(progress, 0.75, 0.8),
       &r.Curvature.MinCurvature);
     seeds = r.Seeds.Seeds;
@@ -96,7 +123,7 @@ PipelineResult RunPipeline(
   }
   const auto t4 = Clock::now();
   r.Segmentation =
-    SegmentMesh(topo, V, r.Curvature, seeds, options.Segmentation, SubRange(progress, 0.8, 1.0));
+    SegmentMesh(topo, G, r.Curvature, seeds, options.Segmentation, SubRange(progress, 0.8, 1.0));
   const auto t5 = Clock::now();
   r.SecondsTopology = Seconds(t0, t1);
   r.SecondsCurvature = Seconds(t1, t2);

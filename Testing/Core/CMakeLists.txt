@@ -17,6 +17,7 @@ set(meshseg_core_tests
   TestSegmentHierarchy
   TestSegmentationMetrics
   TestShortestPaths
+  TestSmoothing
   TestBenchmarkLibrary
   TestTopology)
 foreach (_t IN LISTS meshseg_core_tests)

@@ -27,6 +27,7 @@
 #include "meshseg/FeaturePoints.h"
 #include "meshseg/Seeds.h"
 #include "meshseg/Segmentation.h"
+#include "meshseg/Topology.h"
 #include "meshseg/Types.h"
 
 #include <vector>
@@ -45,6 +46,24 @@ struct PipelineOptions
   /// Seeds given instead of selected: vertex ids in [0, #V), in this order
   /// (repeats ignored). When any is given, stages 3 and 4 are skipped.
   std::vector<Index> UserSeeds;
+  /**
+   * Beyond the paper, for noisy meshes (scans): every stage measures the
+   * geometry after this many Taubin smoothing steps (Smoothing.h); the
+   * faces and their labels are the input's. 0: off; -1 (default):
+   * automatic, NoiseSmoothingScale * n^2 steps (rounded up) when the noise
+   * estimate n (EstimateNoise) exceeds NoiseThreshold, else none.
+   */
+  int SmoothingIterations = -1;
+  /// The automatic smoothing's threshold. On the 114 benchmark models the
+  /// estimate is below 0.03 on all but nine clean ones: the eight Armadillo
+  /// models (a range scan; 0.039 to 0.046, where the smoothing takes their
+  /// 1 - RI from 0.094 to 0.080) and 386 (0.077); it is 0.08 to 0.11 with
+  /// Gaussian noise of 0.1 mean edge lengths, at least 0.15 with 0.3.
+  double NoiseThreshold = 0.035;
+  /// The automatic smoothing's steps per squared estimate: 3000 gives about
+  /// 160 steps for noise of 0.3 mean edge lengths (estimate 0.23) and 290
+  /// for 0.6 (0.31), the counts that measured best for those levels.
+  double NoiseSmoothingScale = 3000.0;
 };
 
 /// Results of every stage plus wall-clock seconds per stage.
@@ -56,6 +75,10 @@ struct PipelineResult
   /// The seeds used, with their roles (SeedRole::User for given seeds).
   SeedResult Seeds;
   SegmentationResult Segmentation;
+  /// The smoothing steps applied (SmoothingIterationsFor), and when there
+  /// were any, the smoothed vertex positions every stage measured.
+  int SmoothingIterations = 0;
+  Points SmoothedPoints;
   double SecondsTopology = 0.0;
   double SecondsCurvature = 0.0;
   /// Stage 3, the geodesic solver's set-up included (0 with given seeds).
@@ -64,6 +87,10 @@ struct PipelineResult
   double SecondsSegmentation = 0.0;
   double SecondsTotal = 0.0;
 };
+
+/// The smoothing steps RunPipeline applies to the mesh of `topo` and `V`
+/// with `options`.
+int SmoothingIterationsFor(const TriMeshTopology& topo, const Points& V, const PipelineOptions& options);
 
 /**
  * Runs the whole method.
