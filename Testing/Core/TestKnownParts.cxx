@@ -242,7 +242,9 @@ TEST(KnownParts, ManyPieceCharacterKeepsItsBodyParts)
   const PipelineResult r = RunPipeline(m.V, m.F);
   const std::vector<Index> body(r.Segmentation.FaceLabels.begin(), r.Segmentation.FaceLabels.begin() + animal.F.rows());
   const std::vector<int> bodyTruth(truth.begin(), truth.begin() + animal.F.rows());
-  EXPECT_LE(RandError(animal, body, bodyTruth), 0.05);
+  const double bodyError = RandError(animal, body, bodyTruth);
+  std::cout << "its body: 1 - RI " << bodyError << "\n";
+  EXPECT_LE(bodyError, 0.05);
   EXPECT_TRUE(PartsInDistinctSegments(body, bodyTruth));
   // Each small piece one seed: the seeds of the body are those of the
   // animal alone.

@@ -55,10 +55,11 @@ struct PipelineOptions
    */
   int SmoothingIterations = -1;
   /// The automatic smoothing's threshold. On the 114 benchmark models the
-  /// estimate is below 0.03 on all but nine clean ones: the eight Armadillo
-  /// models (a range scan; 0.039 to 0.046, where the smoothing takes their
-  /// 1 - RI from 0.094 to 0.080) and 386 (0.077); it is 0.08 to 0.11 with
-  /// Gaussian noise of 0.1 mean edge lengths, at least 0.15 with 0.3.
+  /// estimate is below 0.03 on all but seven clean ones: six of the eight
+  /// Armadillo models (a range scan; 0.039 to 0.046; the smoothing takes the
+  /// category's 1 - RI from 0.094 to 0.080) and 386 (0.077); it is 0.08 to
+  /// 0.11 with Gaussian noise of 0.1 mean edge lengths, at least 0.15 with
+  /// 0.3.
   double NoiseThreshold = 0.035;
   /// The automatic smoothing's steps per squared estimate: 3000 gives about
   /// 160 steps for noise of 0.3 mean edge lengths (estimate 0.23) and 290
