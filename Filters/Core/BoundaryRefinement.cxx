@@ -217,18 +217,12 @@ Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, do
     return 0;
   }
   std::vector<Index>& flab = labels.FaceLabels;
-  std::vector<double> area(static_cast<size_t>(n), 0.0), componentArea(static_cast<size_t>(topo.NumComponents()), 0.0);
-  std::vector<Index> component(static_cast<size_t>(n), 0);
-  for (Index f = 0; f < topo.NumFaces(); ++f)
-  {
-    area[flab[f]] += topo.FaceAreas()[f];
-    componentArea[topo.FaceComponents()[f]] += topo.FaceAreas()[f];
-    component[flab[f]] = topo.FaceComponents()[f];
-  }
+  const LabelAreas areas = AreasOfLabels(topo, flab, n);
+  std::vector<double> area = areas.Area;
   std::vector<double> threshold(static_cast<size_t>(n));
   for (Index l = 0; l < n; ++l)
   {
-    threshold[l] = fraction * componentArea[component[l]];
+    threshold[l] = fraction * areas.ComponentArea[l];
   }
   // The small-segment rule of the merge hierarchy, on the refined labels.
   RegionGraph graph(n);

@@ -126,6 +126,20 @@ void ConnectFaceSegments(const TriMeshTopology& topo, Index nlabels, std::vector
   }
 }
 
+LabelAreas AreasOfLabels(const TriMeshTopology& topo, const std::vector<Index>& flab, Index n)
+{
+  const std::vector<double> componentArea = ComponentAreas(topo);
+  LabelAreas out;
+  out.Area.assign(static_cast<std::size_t>(n), 0.0);
+  out.ComponentArea.assign(static_cast<std::size_t>(n), 0.0);
+  for (Index f = 0; f < topo.NumFaces(); ++f)
+  {
+    out.Area[flab[f]] += topo.FaceAreas()[f];
+    out.ComponentArea[flab[f]] = componentArea[topo.FaceComponents()[f]];
+  }
+  return out;
+}
+
 void MatchVertexLabels(
   const TriMeshTopology& topo, const std::vector<Index>& flab, std::vector<Index>& vlab)
 {

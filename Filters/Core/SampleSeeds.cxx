@@ -30,6 +30,22 @@ bool PositionLess(const Points& V, Index a, Index b)
 
 } // namespace
 
+std::vector<char> SmallComponents(const TriMeshTopology& topo, double fraction)
+{
+  const std::vector<double> area = ComponentAreas(topo);
+  double total = 0.0;
+  for (double a : area)
+  {
+    total += a;
+  }
+  std::vector<char> small(area.size(), 0);
+  for (std::size_t c = 0; c < area.size(); ++c)
+  {
+    small[c] = area[c] < fraction * total ? 1 : 0;
+  }
+  return small;
+}
+
 void AddSampleSeeds(const TriMeshTopology& topo, const Points& V, int count, SeedResult& seeds,
   const ProgressCallback& progress, double smallComponentAreaFraction)
 {
@@ -43,19 +59,15 @@ void AddSampleSeeds(const TriMeshTopology& topo, const Points& V, int count, See
   // Each component its own count, as if it were alone: a body is not
   // starved of samples by the small pieces around it (eyes, buttons).
   std::vector<Index> faces(static_cast<std::size_t>(nc), 0);
-  std::vector<double> area(static_cast<std::size_t>(nc), 0.0);
-  double totalArea = 0.0;
   for (Index f = 0; f < topo.NumFaces(); ++f)
   {
     ++faces[topo.FaceComponents()[f]];
-    area[topo.FaceComponents()[f]] += topo.FaceAreas()[f];
-    totalArea += topo.FaceAreas()[f];
   }
+  const std::vector<char> small = SmallComponents(topo, smallComponentAreaFraction);
   std::vector<int> share(static_cast<std::size_t>(nc), 0);
   for (Index c = 0; c < nc; ++c)
   {
-    const bool small = area[c] < smallComponentAreaFraction * totalArea;
-    share[c] = small ? 0 : static_cast<int>(std::min<Index>(count, faces[c] / FacesPerSampleSeed));
+    share[c] = small[c] ? 0 : static_cast<int>(std::min<Index>(count, faces[c] / FacesPerSampleSeed));
   }
   if (std::accumulate(share.begin(), share.end(), 0) == 0)
   {

@@ -525,14 +525,10 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
     out.Centres.push_back(runs.back().Centre);
     out.NumberOfCandidates += runs.back().NumCandidates;
   }
-  double totalArea = 0.0;
-  for (const ComponentRun& run : runs)
-  {
-    totalArea += run.Area;
-  }
+  const std::vector<char> small = SmallComponents(topo, options.SmallComponentAreaFraction);
   for (ComponentRun& run : runs)
   {
-    run.Small = run.Area < options.SmallComponentAreaFraction * totalArea;
+    run.Small = small[run.Label] != 0;
   }
   ReportProgress(progress, 0.3);
 

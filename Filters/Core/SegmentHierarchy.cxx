@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshseg/SegmentHierarchy.h"
 
+#include "meshseg/FaceLabels.h"
 #include "meshseg/RegionGraph.h"
 
 #include <algorithm>
@@ -139,19 +140,12 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
   const SegmentLabels& fine, const SegmentationOptions& options, Index& automaticMerges)
 {
   const Index n = static_cast<Index>(fine.SeedIndex.size());
-  std::vector<double> area(static_cast<std::size_t>(n), 0.0);
-  std::vector<double> componentArea(static_cast<std::size_t>(topo.NumComponents()), 0.0);
-  std::vector<Index> component(static_cast<std::size_t>(n), 0);
-  for (Index f = 0; f < topo.NumFaces(); ++f)
-  {
-    area[fine.FaceLabels[f]] += topo.FaceAreas()[f];
-    componentArea[topo.FaceComponents()[f]] += topo.FaceAreas()[f];
-    component[fine.FaceLabels[f]] = topo.FaceComponents()[f];
-  }
-  std::vector<double> threshold(static_cast<std::size_t>(n)), segmentComponentArea(static_cast<std::size_t>(n));
+  LabelAreas areas = AreasOfLabels(topo, fine.FaceLabels, n);
+  std::vector<double>& area = areas.Area;
+  const std::vector<double>& segmentComponentArea = areas.ComponentArea;
+  std::vector<double> threshold(static_cast<std::size_t>(n));
   for (Index p = 0; p < n; ++p)
   {
-    segmentComponentArea[p] = componentArea[component[p]];
     threshold[p] = options.MinimumSegmentAreaFraction * segmentComponentArea[p];
   }
   RegionGraph graph(n);

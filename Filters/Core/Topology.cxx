@@ -431,4 +431,14 @@ void TriMeshTopology::BuildGeometry(const Points& V)
   }
 }
 
+std::vector<double> ComponentAreas(const TriMeshTopology& topo)
+{
+  std::vector<double> area(static_cast<std::size_t>(topo.NumComponents()), 0.0);
+  for (Index f = 0; f < topo.NumFaces(); ++f)
+  {
+    area[topo.FaceComponents()[f]] += topo.FaceAreas()[f];
+  }
+  return area;
+}
+
 } // namespace meshseg

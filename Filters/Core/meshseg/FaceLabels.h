@@ -41,6 +41,15 @@ SegmentLabels LabelFaces(const TriMeshTopology& topo, const VertexSegments& segm
 /// labelling (RegionGraph::Build).
 std::vector<RegionBoundary> LabelBoundaries(const TriMeshTopology& topo, const std::vector<Index>& flab);
 
+/// Per label 0..n-1 of `flab`: its area, and the area of the connected
+/// component its faces are in (the scale of the small-segment rule).
+struct LabelAreas
+{
+  std::vector<double> Area;
+  std::vector<double> ComponentArea;
+};
+LabelAreas AreasOfLabels(const TriMeshTopology& topo, const std::vector<Index>& flab, Index n);
+
 /// Each of the `nlabels` labels of `flab` keeps its face-connected piece of
 /// largest area (ties: smallest face id); the other pieces join the
 /// neighbouring piece sharing the longest edge length.

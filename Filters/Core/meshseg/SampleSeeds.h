@@ -30,6 +30,8 @@
 #include "meshseg/Topology.h"
 #include "meshseg/Types.h"
 
+#include <vector>
+
 namespace meshseg
 {
 
@@ -40,6 +42,13 @@ namespace meshseg
  * segments), so such a mesh gets fewer samples.
  */
 constexpr Index FacesPerSampleSeed = 40;
+
+/**
+ * Per connected component: whether its area is below `fraction` of the
+ * mesh's (SeedOptions::SmallComponentAreaFraction). Such a component gets
+ * one seed and no samples: the one rule of SelectSeeds and AddSampleSeeds.
+ */
+std::vector<char> SmallComponents(const TriMeshTopology& topo, double fraction);
 
 /**
  * Appends `count` farthest-point samples per component with faces to

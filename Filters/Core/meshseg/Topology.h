@@ -208,6 +208,10 @@ private:
   Eigen::VectorXd FAreas, VAreas, VMeanEdge;
 };
 
+/// The area of each connected component (the sum of its faces' areas, in
+/// face order); 0 for a component of one isolated vertex.
+std::vector<double> ComponentAreas(const TriMeshTopology& topo);
+
 } // namespace meshseg
 
 #endif
