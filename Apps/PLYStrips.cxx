@@ -12,98 +12,105 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <utility>
 
 namespace meshsegapp
 {
 namespace
 {
-/// Size in bytes of a PLY value type; 0 when unknown.
-int TypeSize(const std::string& t)
+/// The type a PLY header names; false for a name it does not know.
+bool ParseType(const std::string& t, PLYType& type)
 {
-  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
+  static const std::pair<const char*, PLYType> names[] = { { "char", PLYType::Int8 }, { "int8", PLYType::Int8 },
+    { "uchar", PLYType::UInt8 }, { "uint8", PLYType::UInt8 }, { "short", PLYType::Int16 },
+    { "int16", PLYType::Int16 }, { "ushort", PLYType::UInt16 }, { "uint16", PLYType::UInt16 },
+    { "int", PLYType::Int32 }, { "int32", PLYType::Int32 }, { "uint", PLYType::UInt32 },
+    { "uint32", PLYType::UInt32 }, { "float", PLYType::Float32 }, { "float32", PLYType::Float32 },
+    { "double", PLYType::Float64 }, { "float64", PLYType::Float64 } };
+  for (const auto& n : names)
   {
-    return 1;
+    if (t == n.first)
+    {
+      type = n.second;
+      return true;
+    }
   }
-  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
-  {
-    return 2;
-  }
-  if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32")
-  {
-    return 4;
-  }
-  if (t == "double" || t == "float64")
-  {
-    return 8;
-  }
-  return 0;
+  return false;
 }
 
-/// Reads values of the file's data part one at a time, ascii or binary.
+/// Reads the values of a PLY file's data part one at a time, ascii or
+/// binary, from `offset` bytes into `data` (which must outlive the reader).
 class ValueReader
 {
 public:
-  ValueReader(std::string data, const std::string& format)
-    : Data(std::move(data))
+  ValueReader(const std::string& data, std::size_t offset, const std::string& format)
+    : Data(data)
+    , Position(offset)
     , Ascii(format == "ascii")
     , Swap(format == "binary_big_endian")
-    , Text(Ascii ? Data : std::string())
   {
+    if (this->Ascii)
+    {
+      this->Text.str(data.substr(offset));
+    }
   }
 
   /// The next value of type `type`; false at the end of the data or on a
   /// value that is not a number.
-  bool Next(const std::string& type, double& value)
+  bool Next(PLYType type, double& value)
   {
     if (this->Ascii)
     {
       return static_cast<bool>(this->Text >> value);
     }
-    const int size = TypeSize(type);
-    if (size == 0 || this->Position + size > this->Data.size())
+    switch (type)
     {
-      return false;
+      case PLYType::Int8:
+        return this->Binary<std::int8_t>(value);
+      case PLYType::UInt8:
+        return this->Binary<std::uint8_t>(value);
+      case PLYType::Int16:
+        return this->Binary<std::int16_t>(value);
+      case PLYType::UInt16:
+        return this->Binary<std::uint16_t>(value);
+      case PLYType::Int32:
+        return this->Binary<std::int32_t>(value);
+      case PLYType::UInt32:
+        return this->Binary<std::uint32_t>(value);
+      case PLYType::Float32:
+        return this->Binary<float>(value);
+      case PLYType::Float64:
+        return this->Binary<double>(value);
     }
-    unsigned char bytes[8];
-    std::memcpy(bytes, this->Data.data() + this->Position, size);
-    this->Position += size;
-    if (this->Swap)
-    {
-      std::reverse(bytes, bytes + size);
-    }
-    value = Decode(type, bytes);
-    return true;
+    return false;
   }
 
 private:
-  static double Decode(const std::string& t, const unsigned char* b)
+  template <class T>
+  bool Binary(double& value)
   {
-    const auto as = [b](auto x) {
-      std::memcpy(&x, b, sizeof(x));
-      return static_cast<double>(x);
-    };
-    if (t == "char" || t == "int8")
-      return as(std::int8_t());
-    if (t == "uchar" || t == "uint8")
-      return as(std::uint8_t());
-    if (t == "short" || t == "int16")
-      return as(std::int16_t());
-    if (t == "ushort" || t == "uint16")
-      return as(std::uint16_t());
-    if (t == "int" || t == "int32")
-      return as(std::int32_t());
-    if (t == "uint" || t == "uint32")
-      return as(std::uint32_t());
-    if (t == "float" || t == "float32")
-      return as(float());
-    return as(double());
+    if (this->Position + sizeof(T) > this->Data.size())
+    {
+      return false;
+    }
+    unsigned char bytes[sizeof(T)];
+    std::memcpy(bytes, this->Data.data() + this->Position, sizeof(T));
+    this->Position += sizeof(T);
+    if (this->Swap)
+    {
+      std::reverse(bytes, bytes + sizeof(T));
+    }
+    T x;
+    std::memcpy(&x, bytes, sizeof(T));
+    value = static_cast<double>(x);
+    return true;
   }
 
-  std::string Data;
+  const std::string& Data;
+  std::size_t Position;
   bool Ascii;
   bool Swap;
   std::istringstream Text;
-  std::size_t Position = 0;
 };
 }
 
@@ -181,14 +188,16 @@ bool ReadPLYHeader(const std::string& path, PLYHeader& header, std::string& erro
     else if (word == "property")
     {
       PLYProperty p;
-      words >> p.Type;
-      if (p.Type == "list")
+      std::string type, countType;
+      words >> type;
+      if (type == "list")
       {
-        words >> p.CountType >> p.Type;
+        p.List = true;
+        words >> countType >> type;
       }
       words >> p.Name;
-      if (header.Elements.empty() || p.Name.empty() || TypeSize(p.Type) == 0 ||
-        (!p.CountType.empty() && TypeSize(p.CountType) == 0))
+      if (header.Elements.empty() || p.Name.empty() || !ParseType(type, p.Type) ||
+        (p.List && !ParseType(countType, p.CountType)))
       {
         error = "'" + path + "': malformed or unsupported PLY property '" + line + "'";
         return false;
@@ -215,7 +224,7 @@ vtkSmartPointer<vtkPolyData> ReadPLYTriangleStrips(const std::string& path, cons
     error = "'" + path + "' has no vertex element (elements: " + header.Describe() + ")";
     return nullptr;
   }
-  ValueReader values(data.substr(header.DataOffset), header.Format);
+  ValueReader values(data, header.DataOffset, header.Format);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> triangles;
@@ -245,20 +254,16 @@ vtkSmartPointer<vtkPolyData> ReadPLYTriangleStrips(const std::string& path, cons
       for (const PLYProperty& p : e.Properties)
       {
         double count = 1.0;
-        if (!p.CountType.empty() && !values.Next(p.CountType, count))
-        {
-          error = "'" + path + "': the data ends inside element '" + e.Name + "'";
-          return nullptr;
-        }
-        for (long long i = 0; i < static_cast<long long>(count); ++i)
+        bool read = !p.List || values.Next(p.CountType, count);
+        for (long long i = 0; read && i < static_cast<long long>(count); ++i)
         {
           double v = 0.0;
-          if (!values.Next(p.Type, v))
+          read = values.Next(p.Type, v);
+          if (!read)
           {
-            error = "'" + path + "': the data ends inside element '" + e.Name + "'";
-            return nullptr;
+            break;
           }
-          if (e.Name == "vertex" && p.CountType.empty())
+          if (e.Name == "vertex" && !p.List)
           {
             const int axis = p.Name == "x" ? 0 : p.Name == "y" ? 1 : p.Name == "z" ? 2 : -1;
             if (axis >= 0)
@@ -284,6 +289,11 @@ vtkSmartPointer<vtkPolyData> ReadPLYTriangleStrips(const std::string& path, cons
               strip.push_back(id);
             }
           }
+        }
+        if (!read)
+        {
+          error = "'" + path + "': the data ends inside element '" + e.Name + "'";
+          return nullptr;
         }
         if (e.Name == "tristrips")
         {

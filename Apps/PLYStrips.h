@@ -14,12 +14,27 @@ class vtkPolyData;
 
 namespace meshsegapp
 {
-/// One property of a PLY element: a scalar, or a list when CountType is set.
+/// The value types of PLY (both spellings: char or int8, ..., double or float64).
+enum class PLYType : unsigned char
+{
+  Int8,
+  UInt8,
+  Int16,
+  UInt16,
+  Int32,
+  UInt32,
+  Float32,
+  Float64
+};
+
+/// One property of a PLY element: a scalar, or a list of values preceded by
+/// their count.
 struct PLYProperty
 {
   std::string Name;
-  std::string Type;      ///< value type (char, uchar, short, ..., float, double, int8 ...)
-  std::string CountType; ///< a list's count type; empty for a scalar
+  PLYType Type = PLYType::Float32; ///< the value type
+  bool List = false;
+  PLYType CountType = PLYType::UInt8; ///< a list's count type
 };
 
 /// One element of a PLY header (`element NAME COUNT` and its properties).
