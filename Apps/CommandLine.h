@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -156,6 +157,28 @@ inline bool ParseNumber(const std::string& text, double& value)
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
   return !text.empty() && end && *end == '\0' && std::isfinite(value);
+}
+
+/**
+ * Option `name` of `opt`, when given: one integer in [lo, hi] into `value`.
+ * False, with `error` "NAME must be WHAT, got 'TEXT'", when it is not one;
+ * true (and `value` untouched) when the option is absent.
+ */
+inline bool IntegerOption(const Options& opt, const std::string& name, long long lo, long long hi,
+  const std::string& what, std::optional<int>& value, std::string& error)
+{
+  if (!opt.Has(name))
+  {
+    return true;
+  }
+  std::vector<long long> ints;
+  if (!ParseIdList(opt.Get(name), ints) || ints.size() != 1 || ints[0] < lo || ints[0] > hi)
+  {
+    error = name + " must be " + what + ", got '" + opt.Get(name) + "'";
+    return false;
+  }
+  value = static_cast<int>(ints[0]);
+  return true;
 }
 }
 

@@ -82,14 +82,13 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
   {
     filter->SetToPaperLiteral(); // first, so that the options below refine it
   }
-  if (opt.Has("--max-seeds"))
+  if (std::optional<int> n; !IntegerOption(opt, "--max-seeds", 1, 1000, "an integer from 1 to 1000", n, error))
   {
-    if (!ParseIdList(opt.Get("--max-seeds"), ints) || ints.size() != 1 || ints[0] < 1 || ints[0] > 1000)
-    {
-      error = "--max-seeds must be an integer from 1 to 1000, got '" + opt.Get("--max-seeds") + "'";
-      return false;
-    }
-    filter->SetMaximumNumberOfSeeds(static_cast<int>(ints[0]));
+    return false;
+  }
+  else if (n)
+  {
+    filter->SetMaximumNumberOfSeeds(*n);
   }
   if (opt.Has("--radius-factor") && opt.Has("--radius"))
   {
@@ -114,42 +113,37 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
     }
     filter->SetRadius(value);
   }
-  if (opt.Has("--agd-sources"))
+  if (std::optional<int> n; !IntegerOption(opt, "--agd-sources", 1, 100000, "an integer from 1 to 100000", n, error))
   {
-    if (!ParseIdList(opt.Get("--agd-sources"), ints) || ints.size() != 1 || ints[0] < 1 || ints[0] > 100000)
-    {
-      error = "--agd-sources must be an integer from 1 to 100000, got '" + opt.Get("--agd-sources") + "'";
-      return false;
-    }
-    filter->SetNumberOfSamples(static_cast<int>(ints[0]));
+    return false;
   }
-  if (opt.Has("--threads"))
+  else if (n)
   {
-    if (!ParseIdList(opt.Get("--threads"), ints) || ints.size() != 1 || ints[0] < 0 || ints[0] > 64)
-    {
-      error = "--threads must be an integer from 0 (automatic) to 64, got '" + opt.Get("--threads") + "'";
-      return false;
-    }
-    filter->SetNumberOfThreads(static_cast<int>(ints[0]));
+    filter->SetNumberOfSamples(*n);
   }
-  if (opt.Has("--sample-seeds"))
+  if (std::optional<int> n; !IntegerOption(opt, "--threads", 0, 64, "an integer from 0 (automatic) to 64", n, error))
   {
-    if (!ParseIdList(opt.Get("--sample-seeds"), ints) || ints.size() != 1 || ints[0] < 0 || ints[0] > 1000)
-    {
-      error = "--sample-seeds must be an integer from 0 to 1000, got '" + opt.Get("--sample-seeds") + "'";
-      return false;
-    }
-    filter->SetNumberOfSampleSeeds(static_cast<int>(ints[0]));
+    return false;
   }
-  if (opt.Has("--smooth"))
+  else if (n)
   {
-    if (!ParseIdList(opt.Get("--smooth"), ints) || ints.size() != 1 || ints[0] < -1 || ints[0] > 10000)
-    {
-      error = "--smooth must be -1 (automatic), 0 (off) or a number of steps up to 10000, got '" +
-        opt.Get("--smooth") + "'";
-      return false;
-    }
-    filter->SetSmoothingIterations(static_cast<int>(ints[0]));
+    filter->SetNumberOfThreads(*n);
+  }
+  if (std::optional<int> n; !IntegerOption(opt, "--sample-seeds", 0, 1000, "an integer from 0 to 1000", n, error))
+  {
+    return false;
+  }
+  else if (n)
+  {
+    filter->SetNumberOfSampleSeeds(*n);
+  }
+  if (std::optional<int> n; !IntegerOption(opt, "--smooth", -1, 10000, "-1 (automatic), 0 (off) or a number of steps up to 10000", n, error))
+  {
+    return false;
+  }
+  else if (n)
+  {
+    filter->SetSmoothingIterations(*n);
   }
   if (opt.Has("--small-components"))
   {
@@ -160,14 +154,13 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
     }
     filter->SetSmallComponentAreaFraction(value);
   }
-  if (opt.Has("--boundary-rings"))
+  if (std::optional<int> n; !IntegerOption(opt, "--boundary-rings", 0, 100, "an integer from 0 (off) to 100", n, error))
   {
-    if (!ParseIdList(opt.Get("--boundary-rings"), ints) || ints.size() != 1 || ints[0] < 0 || ints[0] > 100)
-    {
-      error = "--boundary-rings must be an integer from 0 (off) to 100, got '" + opt.Get("--boundary-rings") + "'";
-      return false;
-    }
-    filter->SetBoundaryRefinementRings(static_cast<int>(ints[0]));
+    return false;
+  }
+  else if (n)
+  {
+    filter->SetBoundaryRefinementRings(*n);
   }
   if (opt.Has("--agd-all"))
   {

@@ -49,6 +49,7 @@ namespace
 using meshsegapp::Args;
 using meshsegapp::Fail;
 using meshsegapp::JsonEscape;
+using meshsegapp::IntegerOption;
 using meshsegapp::Options;
 using meshsegapp::ParseIdList;
 
@@ -238,17 +239,16 @@ int CmdCurvature(const Args& args)
     return Fail("usage: meshseg curvature INPUT [--rings N] [--directions] -o OUT.vtp");
   }
   vtkNew<vtkMeshSegCurvatures> filter;
-  if (opt.Has("--rings"))
+  std::string error;
+  if (std::optional<int> rings; !IntegerOption(opt, "--rings", 1, 8, "an integer from 1 to 8", rings, error))
   {
-    std::vector<long long> rings;
-    if (!ParseIdList(opt.Get("--rings"), rings) || rings.size() != 1 || rings[0] < 1 || rings[0] > 8)
-    {
-      return Fail("--rings must be an integer from 1 to 8, got '" + opt.Get("--rings") + "'");
-    }
-    filter->SetNumberOfRings(static_cast<int>(rings[0]));
+    return Fail(error);
+  }
+  else if (rings)
+  {
+    filter->SetNumberOfRings(*rings);
   }
   filter->SetComputePrincipalDirections(opt.Has("--directions"));
-  std::string error;
   auto mesh = meshsegapp::ReadMesh(opt.Positional[0], error);
   if (!mesh)
   {
