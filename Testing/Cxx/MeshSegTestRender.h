@@ -37,6 +37,15 @@ inline std::string DataFile(const char* name)
   return data ? std::string(data) + "/" + name : std::string();
 }
 
+/// Data/<name> read as a mesh (an OFF file).
+inline vtkSmartPointer<vtkPolyData> ReadDataMesh(const char* name)
+{
+  vtkNew<vtkMeshSegOFFReader> reader;
+  reader->SetFileName(DataFile(name).c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
 /// Adds small spheres at the points of `seeds` (for instance a seed output).
 inline void AddGlyphs(vtkRenderer* renderer, vtkAlgorithmOutput* seeds, double radius)
 {

@@ -34,15 +34,6 @@ namespace
 {
 using MeshSegTestCheck::RunExpectingError;
 
-vtkSmartPointer<vtkPolyData> ReadData(const char* name)
-{
-  vtkNew<vtkMeshSegOFFReader> reader;
-  reader->SetFileName(MeshSegTestRender::DataFile(name).c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> mesh = reader->GetOutput();
-  return mesh;
-}
-
 /// Appends the polygons and the triangle strips (as their triangles) of
 /// `piece` to `mesh`, a point of `piece` that has exactly the coordinates of
 /// an earlier point of either becoming that point (as an exporter that
@@ -114,7 +105,7 @@ double MeanEdgeLength(vtkPolyData* mesh)
 /// lengths, and 5% more points that no face uses.
 vtkSmartPointer<vtkPolyData> ScanLike()
 {
-  vtkSmartPointer<vtkPolyData> animal = ReadData("animal.off");
+  vtkSmartPointer<vtkPolyData> animal = MeshSegTestRender::ReadDataMesh("animal.off");
   const double h = MeanEdgeLength(animal);
   std::mt19937 rng(17);
   std::normal_distribution<double> noise(0.0, 0.1 * h);
@@ -167,7 +158,7 @@ vtkSmartPointer<vtkPolyData> ScanLike()
 /// The toy animal with 30 small separate spheres (eyes, buttons).
 vtkSmartPointer<vtkPolyData> ManyPieces()
 {
-  vtkSmartPointer<vtkPolyData> character = ReadData("animal.off");
+  vtkSmartPointer<vtkPolyData> character = MeshSegTestRender::ReadDataMesh("animal.off");
   for (int i = 0; i < 30; ++i)
   {
     vtkNew<vtkSphereSource> sphere;

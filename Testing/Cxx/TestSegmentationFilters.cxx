@@ -41,10 +41,7 @@ using MeshSegTestLabels::CheckLabels;
 
 vtkSmartPointer<vtkPolyData> ReadMesh(const char* name)
 {
-  vtkNew<vtkMeshSegOFFReader> reader;
-  reader->SetFileName(MeshSegTestRender::DataFile(name).c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> mesh = reader->GetOutput();
+  vtkSmartPointer<vtkPolyData> mesh = MeshSegTestRender::ReadDataMesh(name);
   // An array that must pass through.
   vtkNew<vtkIntArray> tag;
   tag->SetName("CellTag");
