@@ -12,6 +12,7 @@
 #include "vtkVariant.h"
 
 #include <cmath>
+#include <algorithm>
 #include <map>
 #include <set>
 #include <utility>
@@ -44,7 +45,14 @@ long long LabelOf(vtkDataArray* labels, vtkIdType i)
 std::set<std::pair<long long, long long>> Neighbours(vtkPolyData* mesh, vtkDataArray* labels, bool cells)
 {
   std::set<std::pair<long long, long long>> pairs;
-  std::map<std::pair<vtkIdType, vtkIdType>, long long> edgeLabel;
+  // Cell labels: (edge, label of a cell on it), sorted by edge below (a
+  // sort, not a map: millions of edges on the meshes users bring).
+  struct EdgeLabel
+  {
+    vtkIdType A, B;
+    long long Label;
+  };
+  std::vector<EdgeLabel> edges;
   const auto meet = [&pairs](long long a, long long b) {
     if (a != b && a >= 0 && b >= 0)
     {
@@ -77,17 +85,21 @@ std::set<std::pair<long long, long long>> Neighbours(vtkPolyData* mesh, vtkDataA
           meet(LabelOf(labels, a), LabelOf(labels, b));
           continue;
         }
-        if (a > b)
-        {
-          std::swap(a, b);
-        }
-        const long long l = LabelOf(labels, c);
-        const auto found = edgeLabel.emplace(std::make_pair(a, b), l);
-        if (!found.second)
-        {
-          meet(found.first->second, l);
-        }
+        edges.push_back({ std::min(a, b), std::max(a, b), LabelOf(labels, c) });
       }
+    }
+  }
+  std::sort(edges.begin(), edges.end(),
+    [](const EdgeLabel& x, const EdgeLabel& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
+  for (std::size_t i = 0, first = 0; i < edges.size(); ++i)
+  {
+    if (i > first && edges[i].A == edges[first].A && edges[i].B == edges[first].B)
+    {
+      meet(edges[first].Label, edges[i].Label); // cells across one edge
+    }
+    else
+    {
+      first = i;
     }
   }
   return pairs;
