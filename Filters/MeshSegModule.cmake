@@ -17,6 +17,7 @@ set(classes
   vtkMeshSegSegmentColors
   vtkMeshSegSegmentation
   vtkMeshSegSegmentationMetrics
+  vtkMeshSegSplitSegments
   )
 list(TRANSFORM classes PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
 

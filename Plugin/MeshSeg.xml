@@ -778,5 +778,48 @@
         <RepresentationType view="RenderView" type="Points" port="1" />
       </Hints>
     </SourceProxy>
+    <!-- Segments as meshes of their own: one block per SegmentId. -->
+    <SourceProxy name="MeshSegSplitSegments"
+                 class="vtkMeshSegSplitSegments"
+                 label="Split Segments">
+      <Documentation short_help="Each segment as a block of its own."
+                     long_help="Splits a segmented surface into one block per segment label (Segment 0, Segment 1, ...; No segment for negative labels), each with its cells, their arrays and the original cell and point ids.">
+        Takes any surface with a cell array of segment labels (SegmentId by
+        default, as the segmentation filters make) and outputs a partitioned
+        dataset collection with one block per label, named after it. Each block
+        keeps the cells of its label with every point and cell array, and adds
+        vtkOriginalCellIds and vtkOriginalPointIds (the ids in the input). Use
+        Extract Block to take one segment, or colour by block.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" number_of_components="1" />
+        <Documentation>A surface with a cell array of segment labels.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SegmentArray" label="Segment Array"
+                            command="SetInputArrayToProcess" number_of_elements="5"
+                            element_types="0 0 0 0 2" default_values="0 0 0 1 SegmentId">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The cell array of segment labels (integers; negative: in no segment).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="PassOriginalIds" label="Pass Original Ids" command="SetPassOriginalIds"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Add vtkOriginalCellIds and vtkOriginalPointIds to each block.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Mesh Segmentation" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -9,6 +9,7 @@ vtk_add_test_cxx(MeshSegFiltersCxxTests tests
   TestConcurrentFilters.cxx,NO_VALID
   TestSegmentColors.cxx,NO_VALID
   TestRealLikeMeshes.cxx,NO_VALID
+  TestSplitSegments.cxx,NO_VALID
   TestOFFReaderRender.cxx
   TestCurvaturesRender.cxx
   TestGeodesicDistanceRender.cxx
@@ -20,7 +21,7 @@ vtk_test_cxx_executable(MeshSegFiltersCxxTests tests
 # TestDistributedMesh calls a private class of the module
 # (vtkMeshSegDistributedMesh.h, found through the module's include path).
 # The bundled meshes and scratch files are passed by path.
-foreach (_t IN ITEMS TestOFFReader TestGeometryFilters TestSegmentationFilters TestRealLikeMeshes TestConcurrentFilters TestOFFReaderRender TestCurvaturesRender TestGeodesicDistanceRender TestPointGuidedSegmentationRender TestSeedSelectionRender)
+foreach (_t IN ITEMS TestOFFReader TestSplitSegments TestGeometryFilters TestSegmentationFilters TestRealLikeMeshes TestConcurrentFilters TestOFFReaderRender TestCurvaturesRender TestGeodesicDistanceRender TestPointGuidedSegmentationRender TestSeedSelectionRender)
   set_property(TEST "MeshSeg::FiltersCxx-${_t}" APPEND PROPERTY
     ENVIRONMENT "MESHSEG_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../Data;MESHSEG_TEMP_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary")
   if (_t MATCHES "Render$" AND MESHSEG_RENDER_ENV)
