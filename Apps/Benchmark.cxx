@@ -25,6 +25,7 @@
 #include "CommandLine.h"
 #include "Commands.h"
 #include "MeshIO.h"
+#include "Display.h"
 #include "Render.h"
 
 #include "vtkMeshSegPointGuidedSegmentation.h"
@@ -206,8 +207,8 @@ bool RunModel(const std::string& dataDir, const Options& opt, const BenchmarkSet
   std::snprintf(caption, sizeof(caption), "%s %s\n1-RI %.3f", m.Id.c_str(), m.Category.c_str(), r.Predicted.RandIndexComplement);
   ro.Caption = caption;
   std::string renderError;
-  tile = RenderToImage(coloured, ro, renderError);
-  if (!tile)
+  tile = settings.Render ? RenderToImage(coloured, ro, renderError) : nullptr;
+  if (!tile && settings.Render)
   {
     std::cerr << "meshseg benchmark: warning: model " << m.Id << " is left out of the contact sheet: "
               << renderError << "\n";
@@ -215,25 +216,39 @@ bool RunModel(const std::string& dataDir, const Options& opt, const BenchmarkSet
   return true;
 }
 
-const char* Usage = "usage: meshseg benchmark DATADIR [--out DIR (default: benchmark)] "
-                    "[--segments auto|by-model|by-category] [--seed-limit auto|by-model|by-category] "
-                    "[--sample-seeds N] [--boundary-rings N] "
-                    "[--match-segeval] [--labels] [--max-seeds N] [--radius-factor F | --radius R] "
-                    "[--agd-sources M] [--agd-all] [--geodesic exact|heat|dijkstra] [--no-centre-rule] [--paper]";
+}
+
+CommandSpec BenchmarkCommand()
+{
+  return { "benchmark", "DATADIR [--out DIR] [--segments auto|by-model|by-category] [segment options]",
+    "segment and score every model of a benchmark folder (--out DIR: CSV, summary, PNGs)",
+    "DATADIR is a Princeton Segmentation Benchmark folder (manifest.tsv, off/, seg/). Each model is\n"
+    "segmented and scored against its human segmentations, under both protocols (automatic count,\n"
+    "and K from the humans); DIR gets results.csv, summary.md, charts and a contact sheet.",
+    JoinLists(
+      OptionTable{
+        Valued("--out", "DIR", "the folder of the results", "benchmark"),
+        Valued("--segments", "auto|by-model|by-category",
+          "the segment count of the main protocol (by-model, by-category: the humans' most common)", "auto"),
+        Valued("--seed-limit", "auto|by-model|by-category", "cap the seeds at the humans' count", "auto"),
+        Flag("--match-segeval", "score as the benchmark's own segEval program does (its quirks)"),
+        Flag("--labels", "also write each model's labels as DIR/labels/<id>.seg"),
+      },
+      SegmentationOptions()) };
 }
 
 int CmdBenchmark(const Args& args)
 {
   const auto start = Clock::now();
-  Options opt(args, JoinLists({ "--out", "--seed-limit", "--segments" }, SegmentationValuedOptions()),
-    JoinLists({ "--match-segeval", "--labels" }, SegmentationFlagOptions()));
+  const CommandSpec command = BenchmarkCommand();
+  Options opt(args, command.Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
   }
   if (opt.Positional.size() != 1)
   {
-    return Fail(Usage);
+    return Fail("usage: meshseg benchmark " + command.Arguments);
   }
   if (opt.Has("--seeds"))
   {
@@ -256,18 +271,12 @@ int CmdBenchmark(const Args& args)
   {
     return Fail("give --max-seeds or --seed-limit " + settings.SeedLimit + ", not both");
   }
-  for (const std::string& name : SegmentationValuedOptions())
+  for (const OptionSpec& option : SegmentationOptions())
   {
-    if (opt.Has(name))
+    if (opt.Has(option.Name))
     {
-      settings.SegmentOptions += (settings.SegmentOptions.empty() ? "" : " ") + name + " " + opt.Get(name);
-    }
-  }
-  for (const std::string& name : SegmentationFlagOptions())
-  {
-    if (opt.Has(name))
-    {
-      settings.SegmentOptions += (settings.SegmentOptions.empty() ? "" : " ") + name;
+      settings.SegmentOptions += (settings.SegmentOptions.empty() ? "" : " ") + option.Name +
+        (option.Value.empty() ? "" : " " + opt.Get(option.Name));
     }
   }
   std::string error;
@@ -295,6 +304,15 @@ int CmdBenchmark(const Args& args)
   if (ec || !std::filesystem::is_directory(outDir))
   {
     return Fail("cannot create the folder '" + outDir + "'");
+  }
+
+  // Without a display the scores are still written, then the run fails.
+  std::string displayError;
+  settings.Render = EnsureDisplay(displayError);
+  if (!settings.Render)
+  {
+    std::cerr << "meshseg benchmark: warning: " << displayError
+              << ": no contact sheet and no charts; the scores are written\n";
   }
 
   const std::vector<std::string> categories = bench::Categories(models);
@@ -337,7 +355,8 @@ int CmdBenchmark(const Args& args)
       r.Seconds - metricsSeconds, metricsSeconds);
   }
 
-  if (!WriteCsv(outDir + "/models.csv", results, error) || !WriteCharts(outDir, results, categories, settings, error))
+  if (!WriteCsv(outDir + "/models.csv", results, error) ||
+    (settings.Render && !WriteCharts(outDir, results, categories, settings, error)))
   {
     return Fail(error);
   }
@@ -355,6 +374,10 @@ int CmdBenchmark(const Args& args)
   if (failed > 0)
   {
     return Fail(std::to_string(failed) + " of " + std::to_string(models.size()) + " models failed");
+  }
+  if (!settings.Render)
+  {
+    return Fail(displayError + " (models.csv and summary.md are written, the PNGs are not)");
   }
   return 0;
 }

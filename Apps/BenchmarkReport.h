@@ -62,6 +62,7 @@ struct BenchmarkSettings
   std::string SegmentOptions;
   bool Quirks = false;
   double WallSeconds = 0;
+  bool Render = true; ///< false without a display: no contact sheet, no charts
 };
 
 /// models.csv: one row per scored model (counts, metrics, seconds per stage).

@@ -8,8 +8,14 @@ add_executable(meshseg
   MeshIO.cxx
   PLYStrips.cxx
   Render.cxx
-  Segment.cxx)
+  Segment.cxx
+  Split.cxx
+  Batch.cxx
+  TerminalProgress.cxx
+  Display.cxx)
+find_package(X11 REQUIRED) # Display.cxx: is there a display to render with?
 target_link_libraries(meshseg PRIVATE
+  X11::X11
   MeshSeg::Filters
   MeshSegCore
   MeshSegBenchmarkLibrary
@@ -20,4 +26,6 @@ target_link_libraries(meshseg PRIVATE
 target_compile_definitions(meshseg PRIVATE "MESHSEG_VERSION=\"${MeshSeg_VERSION}\"")
 vtk_module_autoinit(TARGETS meshseg MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::RenderingFreeType VTK::RenderingContextOpenGL2)
-install(TARGETS meshseg RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# Installed, it finds libMeshSegFilters in ../lib (and VTK where it was linked).
+set_target_properties(meshseg PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+install(TARGETS meshseg RUNTIME DESTINATION "bin")

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,29 +20,176 @@ namespace meshsegapp
 {
 using Args = std::vector<std::string>;
 
-/// Minimal option parser: positional arguments and --flag [value].
+/**
+ * One option of a command. The parser accepts exactly the options of a
+ * command's table, and `meshseg COMMAND --help` prints the same table, so
+ * the two cannot drift apart.
+ */
+struct OptionSpec
+{
+  std::string Name;  ///< "--max-seeds"
+  std::string Value; ///< the value's name in the help ("N"); empty for a flag
+  std::string Help;  ///< what it does
+  /// The accepted values, as help and error messages say them ("an integer
+  /// from 1 to 1000"); "" when any text goes.
+  std::string Range;
+  std::string Default; ///< printed as the default ("" = none printed)
+  /// Bounds checked by IntegerOption / NumberOption (inclusive; Min
+  /// exclusive when MinExclusive).
+  double Min = -HUGE_VAL;
+  double Max = HUGE_VAL;
+  bool MinExclusive = false;
+  std::string Alias; ///< a short name ("-o"), or ""
+};
+using OptionTable = std::vector<OptionSpec>;
+
+/// A number as the help prints defaults: shortest form, 6 significant digits.
+inline std::string FormatNumber(double value)
+{
+  std::ostringstream os;
+  os << value;
+  return os.str();
+}
+
+/// A value option (the bounds are set with Between / Above).
+inline OptionSpec Valued(std::string name, std::string value, std::string help, std::string def = std::string())
+{
+  OptionSpec o;
+  o.Name = std::move(name);
+  o.Value = std::move(value);
+  o.Help = std::move(help);
+  o.Default = std::move(def);
+  return o;
+}
+
+/// An integer option in [lo, hi]; `range` says so in words.
+inline OptionSpec Integer(std::string name, std::string value, std::string help, long long lo, long long hi,
+  std::string range, std::string def = std::string())
+{
+  OptionSpec o = Valued(std::move(name), std::move(value), std::move(help), std::move(def));
+  o.Min = static_cast<double>(lo);
+  o.Max = static_cast<double>(hi);
+  o.Range = std::move(range);
+  return o;
+}
+
+/// A number option in [lo, hi] (or (lo, hi] when `loExclusive`).
+inline OptionSpec Number(std::string name, std::string value, std::string help, double lo, double hi,
+  bool loExclusive, std::string range, std::string def = std::string())
+{
+  OptionSpec o = Valued(std::move(name), std::move(value), std::move(help), std::move(def));
+  o.Min = lo;
+  o.Max = hi;
+  o.MinExclusive = loExclusive;
+  o.Range = std::move(range);
+  return o;
+}
+
+/// A flag (an option without a value).
+inline OptionSpec Flag(std::string name, std::string help)
+{
+  OptionSpec o;
+  o.Name = std::move(name);
+  o.Help = std::move(help);
+  return o;
+}
+
+/// `option` with the short name `alias`.
+inline OptionSpec WithAlias(OptionSpec option, std::string alias)
+{
+  option.Alias = std::move(alias);
+  return option;
+}
+
+/// The `-o` / `--output` option, with what the file is.
+inline OptionSpec OutputOption(const std::string& value, const std::string& help)
+{
+  return WithAlias(Valued("--output", value, help), "-o");
+}
+
+/// `a` followed by `b` (to build option tables from shared ones).
+template <typename T>
+std::vector<T> JoinLists(std::vector<T> a, const std::vector<T>& b)
+{
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+/// A command of the tool: its name, usage, help and option table.
+struct CommandSpec
+{
+  std::string Name;        ///< "segment"
+  std::string Arguments;   ///< what follows the name in the usage ("INPUT [options]")
+  std::string Summary;     ///< one line, for meshseg --help
+  std::string Description; ///< a paragraph, for meshseg COMMAND --help
+  OptionTable Options;
+};
+
+/// Prints `command`'s usage, description and options with their ranges and
+/// defaults.
+inline void PrintCommandHelp(const CommandSpec& command, std::ostream& os)
+{
+  os << "usage: meshseg " << command.Name << " " << command.Arguments << "\n\n"
+     << command.Summary << ".\n";
+  if (!command.Description.empty())
+  {
+    os << "\n" << command.Description << "\n";
+  }
+  os << "\noptions:\n";
+  std::vector<std::pair<std::string, std::string>> rows;
+  std::size_t width = 0;
+  for (const OptionSpec& o : command.Options)
+  {
+    std::string left = (o.Alias.empty() ? "" : o.Alias + ", ") + o.Name + (o.Value.empty() ? "" : " " + o.Value);
+    std::string right = o.Help;
+    if (!o.Range.empty())
+    {
+      right += " (" + o.Range + ")";
+    }
+    if (!o.Default.empty())
+    {
+      right += "; default " + o.Default;
+    }
+    width = std::max(width, left.size());
+    rows.emplace_back(left, right);
+  }
+  rows.emplace_back("-h, --help", "print this help and exit");
+  width = std::max<std::size_t>(width, 10);
+  for (const auto& row : rows)
+  {
+    os << "  " << row.first << std::string(width + 2 - row.first.size(), ' ') << row.second << "\n";
+  }
+}
+
+/// Option parser over a command's table: positional arguments, flags and
+/// options with a value (`--name value` or `--name=value`).
 class Options
 {
 public:
-  /// `valued` lists the options that take a value.
-  Options(const Args& args, const std::vector<std::string>& valued, const std::vector<std::string>& flags)
+  Options(const Args& args, const OptionTable& table)
+    : Table(table)
   {
     for (std::size_t i = 0; i < args.size(); ++i)
     {
       const std::string& a = args[i];
-      if (a.size() > 1 && a[0] == '-' && !(a.size() > 1 && (std::isdigit(a[1]) || a[1] == '.')))
+      if (a.size() > 1 && a[0] == '-' && !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.'))
       {
         std::string name = a;
         std::string value;
         const auto eq = a.find('=');
-        bool hasValue = false;
-        if (eq != std::string::npos)
+        const bool hasValue = eq != std::string::npos;
+        if (hasValue)
         {
           name = a.substr(0, eq);
           value = a.substr(eq + 1);
-          hasValue = true;
         }
-        if (std::find(valued.begin(), valued.end(), name) != valued.end())
+        const OptionSpec* spec = this->Find(name);
+        if (!spec)
+        {
+          this->Error = "unknown option " + a + " (meshseg COMMAND --help lists the options)";
+          return;
+        }
+        if (!spec->Value.empty())
         {
           if (!hasValue)
           {
@@ -52,15 +200,15 @@ public:
             }
             value = args[++i];
           }
-          this->Values[name] = value;
+          this->Values[spec->Name] = value;
         }
-        else if (std::find(flags.begin(), flags.end(), name) != flags.end() && !hasValue)
+        else if (!hasValue)
         {
-          this->Flags[name] = true;
+          this->Flags[spec->Name] = true;
         }
         else
         {
-          this->Error = "unknown option " + a;
+          this->Error = "option " + name + " takes no value";
           return;
         }
       }
@@ -71,6 +219,19 @@ public:
     }
   }
 
+  /// The option named `name` (or aliased so), or null.
+  const OptionSpec* Find(const std::string& name) const
+  {
+    for (const OptionSpec& o : this->Table)
+    {
+      if (o.Name == name || (!o.Alias.empty() && o.Alias == name))
+      {
+        return &o;
+      }
+    }
+    return nullptr;
+  }
+
   bool Has(const std::string& name) const { return this->Values.count(name) || this->Flags.count(name); }
   std::string Get(const std::string& name, const std::string& def = std::string()) const
   {
@@ -78,6 +239,7 @@ public:
     return it == this->Values.end() ? def : it->second;
   }
 
+  OptionTable Table;
   std::vector<std::string> Positional;
   std::map<std::string, std::string> Values;
   std::map<std::string, bool> Flags;
@@ -144,12 +306,6 @@ inline bool ParseIdList(const std::string& text, std::vector<long long>& ids)
   return !ids.empty();
 }
 
-/// `a` followed by `b` (to build option lists from shared ones).
-inline std::vector<std::string> JoinLists(std::vector<std::string> a, const std::vector<std::string>& b)
-{
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
 
 /// Parses a finite number; false on anything else.
 inline bool ParseNumber(const std::string& text, double& value)
@@ -160,24 +316,44 @@ inline bool ParseNumber(const std::string& text, double& value)
 }
 
 /**
- * Option `name` of `opt`, when given: one integer in [lo, hi] into `value`.
- * False, with `error` "NAME must be WHAT, got 'TEXT'", when it is not one;
- * true (and `value` untouched) when the option is absent.
+ * Option `name` of `opt`, when given: one integer within the bounds of its
+ * table entry, into `value`. False, with `error` "NAME must be RANGE, got
+ * 'TEXT'", when it is not one; true (and `value` untouched) when the option
+ * is absent.
  */
-inline bool IntegerOption(const Options& opt, const std::string& name, long long lo, long long hi,
-  const std::string& what, std::optional<int>& value, std::string& error)
+inline bool IntegerOption(const Options& opt, const std::string& name, std::optional<int>& value, std::string& error)
 {
-  if (!opt.Has(name))
+  const OptionSpec* spec = opt.Find(name);
+  if (!spec || !opt.Has(name))
   {
     return true;
   }
   std::vector<long long> ints;
-  if (!ParseIdList(opt.Get(name), ints) || ints.size() != 1 || ints[0] < lo || ints[0] > hi)
+  if (!ParseIdList(opt.Get(name), ints) || ints.size() != 1 || static_cast<double>(ints[0]) < spec->Min ||
+    static_cast<double>(ints[0]) > spec->Max)
   {
-    error = name + " must be " + what + ", got '" + opt.Get(name) + "'";
+    error = name + " must be " + spec->Range + ", got '" + opt.Get(name) + "'";
     return false;
   }
   value = static_cast<int>(ints[0]);
+  return true;
+}
+
+/// As IntegerOption, for a finite number.
+inline bool NumberOption(const Options& opt, const std::string& name, std::optional<double>& value, std::string& error)
+{
+  const OptionSpec* spec = opt.Find(name);
+  if (!spec || !opt.Has(name))
+  {
+    return true;
+  }
+  double v = 0.0;
+  if (!ParseNumber(opt.Get(name), v) || v > spec->Max || v < spec->Min || (spec->MinExclusive && v == spec->Min))
+  {
+    error = name + " must be " + spec->Range + ", got '" + opt.Get(name) + "'";
+    return false;
+  }
+  value = v;
   return true;
 }
 }

@@ -23,20 +23,44 @@ namespace meshsegapp
 {
 /// meshseg evaluate MESH PRED.seg TRUTH.seg [...] [--json] [--match-segeval]
 int CmdEvaluate(const Args& args);
+CommandSpec EvaluateCommand();
 
 /// meshseg seeds INPUT [...] -o OUT.vtp [--stats]
 int CmdSeeds(const Args& args);
+CommandSpec SeedsCommand();
 
-/// meshseg segment INPUT [-o OUT.vtp] [--labels OUT.seg] [...] [--stats]
+/// meshseg segment INPUT [-o OUT.vtp] [--labels OUT.seg] [--split DIR] [...] [--stats]
 int CmdSegment(const Args& args);
+CommandSpec SegmentCommand();
 
 /// meshseg benchmark DATADIR [--out DIR] [--seed-limit auto|by-model|by-category] [...]
 int CmdBenchmark(const Args& args);
+CommandSpec BenchmarkCommand();
 
-/// The options of seeds and segment that set up the filter (--max-seeds,
-/// --radius-factor, --paper, ...): those taking a value, and the flags.
-const std::vector<std::string>& SegmentationValuedOptions();
-const std::vector<std::string>& SegmentationFlagOptions();
+/// meshseg split IN.vtp -o DIR [--format FORMAT]
+int CmdSplit(const Args& args);
+CommandSpec SplitCommand();
+
+/// meshseg batch INPUTS... --out DIR [--jobs N] [segment options]
+int CmdBatch(const Args& args);
+CommandSpec BatchCommand();
+
+/// The options of seeds, segment, benchmark and batch that set up the
+/// filter (--max-seeds, --radius-factor, --paper, ...), with the defaults of
+/// a new vtkMeshSegPointGuidedSegmentation.
+const OptionTable& SegmentationOptions();
+
+/// The file name of the piece of label `label`: "segment-3.ply"
+/// ("no-segment.ply" for a negative label).
+std::string SegmentFileName(long long label, const std::string& format);
+
+/**
+ * Writes each segment of `labelled` (its cell array `arrayName`) into `dir`
+ * (made when missing) as SegmentFileName(label, format); `files` counts
+ * them. False with `error` on failure.
+ */
+bool WriteSegmentFiles(vtkPolyData* labelled, const std::string& dir, const std::string& format,
+  const std::string& arrayName, int& files, std::string& error);
 
 /// The value of vtkMeshSegMeshAlgorithm::GeodesicMethods named `name`
 /// ("exact", "heat", "dijkstra"); false with a message naming `option`.

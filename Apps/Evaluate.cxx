@@ -76,16 +76,29 @@ std::string Json(const std::string& name, const meshseg::SegmentationMetrics& r)
 }
 }
 
+CommandSpec EvaluateCommand()
+{
+  return { "evaluate", "MESH PRED.seg TRUTH.seg [TRUTH.seg ...] [--json] [--match-segeval]",
+    "benchmark metrics of a .seg labelling against human ones (--json)",
+    "Cut discrepancy, Hamming distance, 1 - Rand index and the consistency errors of PRED against\n"
+    "each TRUTH, averaged over them (Chen, Golovinskiy and Funkhouser 2009).",
+    {
+      Flag("--json", "print one JSON object"),
+      Flag("--match-segeval", "reproduce the benchmark's segEval program, quirks included"),
+    } };
+}
+
 int CmdEvaluate(const Args& args)
 {
-  Options opt(args, {}, { "--json", "--match-segeval" });
+  const CommandSpec command = EvaluateCommand();
+  Options opt(args, command.Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
   }
   if (opt.Positional.size() < 3)
   {
-    return Fail("usage: meshseg evaluate MESH PRED.seg TRUTH.seg [TRUTH.seg ...] [--json] [--match-segeval]");
+    return Fail("usage: meshseg evaluate " + command.Arguments);
   }
   std::string error;
   auto mesh = ReadMesh(opt.Positional[0], error);

@@ -20,6 +20,7 @@
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
+#include "vtkOBJWriter.h"
 #include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataWriter.h"
@@ -255,9 +256,78 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& erro
   return nullptr;
 }
 
+bool IsMeshFormat(const std::string& ext)
+{
+  for (const char* known : { "vtp", "vtk", "ply", "stl", "obj", "off" })
+  {
+    if (ext == known)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+namespace
+{
+/// Writes polygons and strips (as triangles) in the OFF format; false when
+/// the file cannot be written.
+bool WriteOFF(vtkPolyData* mesh, const std::string& path)
+{
+  std::ofstream os(path);
+  if (!os)
+  {
+    return false;
+  }
+  os.precision(17);
+  vtkIdType faces = mesh->GetNumberOfPolys();
+  vtkCellArray* strips = mesh->GetStrips();
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  for (strips->InitTraversal(); strips->GetNextCell(npts, pts);)
+  {
+    faces += std::max<vtkIdType>(npts - 2, 0);
+  }
+  os << "OFF\n" << mesh->GetNumberOfPoints() << " " << faces << " 0\n";
+  double p[3];
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    mesh->GetPoint(i, p);
+    os << p[0] << " " << p[1] << " " << p[2] << "\n";
+  }
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  {
+    os << npts;
+    for (vtkIdType j = 0; j < npts; ++j)
+    {
+      os << " " << pts[j];
+    }
+    os << "\n";
+  }
+  for (strips->InitTraversal(); strips->GetNextCell(npts, pts);)
+  {
+    for (vtkIdType j = 0; j + 2 < npts; ++j)
+    {
+      // Every other triangle of a strip is turned to keep the orientation.
+      const vtkIdType a = pts[j], b = pts[j + 1], c = pts[j + 2];
+      os << "3 " << (j % 2 ? b : a) << " " << (j % 2 ? a : b) << " " << c << "\n";
+    }
+  }
+  return static_cast<bool>(os.flush());
+}
+}
+
 bool WriteMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
 {
   const std::string ext = Extension(path);
+  if ((ext == "ply" || ext == "stl" || ext == "obj" || ext == "off") && (mesh->GetNumberOfVerts() > 0 || mesh->GetNumberOfLines() > 0))
+  {
+    error = "cannot write '" + path + "': ." + ext + " holds faces only and the mesh has " +
+      std::to_string(mesh->GetNumberOfVerts()) + " vertex and " + std::to_string(mesh->GetNumberOfLines()) +
+      " line cells (write .vtp or .vtk)";
+    return false;
+  }
   // Written under another name and renamed when complete, so that a failed
   // write leaves no partial file behind.
   // (The PLY writer adds ".ply" to names without it: keep the extension.)
@@ -297,9 +367,20 @@ bool WriteMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
     w->SetFileName(partial.c_str());
     ok = w->Write();
   }
+  else if (ext == "obj")
+  {
+    vtkNew<vtkOBJWriter> w;
+    w->SetInputData(mesh);
+    w->SetFileName(partial.c_str());
+    ok = w->Write();
+  }
+  else if (ext == "off")
+  {
+    ok = WriteOFF(mesh, partial);
+  }
   else
   {
-    error = "unknown output format '." + ext + "' of '" + path + "' (known: .vtp .vtk .ply .stl)";
+    error = "unknown output format '." + ext + "' of '" + path + "' (known: .vtp .vtk .ply .stl .obj .off)";
     return false;
   }
   if (!ok || std::rename(partial.c_str(), path.c_str()) != 0)

@@ -37,7 +37,15 @@ bool RunAlgorithm(vtkAlgorithm* algorithm, std::string& error);
  */
 vtkSmartPointer<vtkPolyData> RunPointFilter(vtkPolyDataAlgorithm* filter, vtkPolyData* mesh, std::string& error);
 
-/// Writes .vtp, .vtk, .ply or .stl by extension. False and `error` on failure.
+/// Whether WriteMesh writes files of extension `ext` (vtp vtk ply stl obj off).
+bool IsMeshFormat(const std::string& ext);
+
+/**
+ * Writes .vtp, .vtk, .ply, .stl, .obj or .off by extension, complete or not
+ * at all (a failed write leaves no file). .ply, .stl, .obj and .off hold
+ * faces only: a mesh with vertex or line cells is refused there. False and `error`
+ * on failure.
+ */
 bool WriteMesh(vtkPolyData* mesh, const std::string& path, std::string& error);
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Render.h"
 
+#include "Display.h"
+
 #include "vtkMeshSegSegmentColors.h"
 
 #include "vtkActor.h"
@@ -29,6 +31,10 @@ namespace meshsegapp
 {
 vtkSmartPointer<vtkImageData> RenderToImage(vtkPolyData* mesh, const RenderOptions& options, std::string& error)
 {
+  if (!EnsureDisplay(error))
+  {
+    return nullptr; // VTK's X render window would abort the process
+  }
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(mesh);
   mapper->ScalarVisibilityOff();

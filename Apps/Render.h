@@ -29,13 +29,14 @@ struct RenderOptions
   std::string Caption;
 };
 
-/// Renders `mesh` off screen into an RGB image. Needs an X display (Xvfb).
+/// Renders `mesh` off screen into an RGB image, through the X display of
+/// EnsureDisplay (Display.h): null with `error` when there is none.
 vtkSmartPointer<vtkImageData> RenderToImage(vtkPolyData* mesh, const RenderOptions& options, std::string& error);
 
 /// Writes an image as a PNG; false and `error` on failure.
 bool WritePNG(vtkImageData* image, const std::string& path, std::string& error);
 
-/// Renders `mesh` off screen and writes a PNG. Needs an X display (Xvfb).
+/// Renders `mesh` off screen and writes a PNG (see RenderToImage).
 bool RenderToPNG(vtkPolyData* mesh, const std::string& path, const RenderOptions& options,
   std::string& error);
 }

@@ -7,6 +7,7 @@
 #include "CommandLine.h"
 #include "Commands.h"
 #include "MeshIO.h"
+#include "TerminalProgress.h"
 
 #include "vtkMeshSegPointGuidedSegmentation.h"
 
@@ -39,23 +40,89 @@ double Since(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-const std::vector<std::string> ValuedOptions =
-  JoinLists({ "-o", "--output", "--labels", "--segments" }, SegmentationValuedOptions());
-const std::vector<std::string> FlagOptions = JoinLists({ "--stats" }, SegmentationFlagOptions());
 }
 
-const std::vector<std::string>& SegmentationValuedOptions()
+const OptionTable& SegmentationOptions()
 {
-  static const std::vector<std::string> names = { "--max-seeds", "--radius-factor", "--radius",
-    "--agd-sources", "--geodesic", "--seeds", "--threads", "--sample-seeds", "--boundary-rings", "--small-components", "--smooth" };
-  return names;
+  static const OptionTable table = []() {
+    // The defaults printed are those of a new filter.
+    vtkNew<vtkMeshSegPointGuidedSegmentation> d;
+    const char* methods[] = { "exact", "heat", "dijkstra" };
+    return OptionTable{
+      Integer("--max-seeds", "N", "at most N seeds per connected component", 1, 1000,
+        "an integer from 1 to 1000", std::to_string(d->GetMaximumNumberOfSeeds())),
+      Number("--radius-factor", "F", "seed radius as a fraction of the largest geodesic distance", 0.0, 1.0, false,
+        "a number from 0 to 1", FormatNumber(d->GetRadiusFactor())),
+      Number("--radius", "R", "seed radius as a length (instead of --radius-factor)", 0.0, HUGE_VAL, true,
+        "a positive number"),
+      Integer("--agd-sources", "M", "sources of the average geodesic distance", 1, 100000,
+        "an integer from 1 to 100000", std::to_string(d->GetNumberOfSamples())),
+      Flag("--agd-all", "average geodesic distance from every vertex (slow; the paper's reading)"),
+      Valued("--geodesic", "exact|heat|dijkstra", "geodesic distance method", methods[d->GetGeodesicMethod()]),
+      Integer("--threads", "N", "threads", 0, 64, "an integer from 0 (automatic) to 64",
+        std::to_string(d->GetNumberOfThreads())),
+      Integer("--sample-seeds", "N", "farthest-point seeds beside the paper's, merged back by the hierarchy", 0,
+        1000, "an integer from 0 to 1000", std::to_string(d->GetNumberOfSampleSeeds())),
+      Number("--small-components", "F", "a component below this fraction of the area is one segment", 0.0, 0.99,
+        false, "a number from 0 to 0.99", FormatNumber(d->GetSmallComponentAreaFraction())),
+      Integer("--smooth", "N", "Taubin smoothing steps before segmenting", -1, 10000,
+        "-1 (automatic), 0 (off) or a number of steps up to 10000", std::to_string(d->GetSmoothingIterations())),
+      Integer("--boundary-rings", "N", "face rings around each boundary searched for a crease", 0, 100,
+        "an integer from 0 (off) to 100", std::to_string(d->GetBoundaryRefinementRings())),
+      Valued("--seeds", "ID,...", "your own seed vertices instead of the automatic ones"),
+      Flag("--paper", "the paper's literal reading (then refined by the options given)"),
+      Flag("--no-centre-rule", "do not force a seed at the centre"),
+      Flag("--no-merge-points", "keep duplicate points apart"),
+      Flag("--keep-degenerate-faces", "keep faces of zero area"),
+      Flag("--no-triangulate", "refuse polygons that are not triangles"),
+      Flag("--orient-faces", "make the faces' orientations consistent"),
+    };
+  }();
+  return table;
 }
 
-const std::vector<std::string>& SegmentationFlagOptions()
+namespace
 {
-  static const std::vector<std::string> names = { "--paper", "--agd-all", "--no-centre-rule",
-    "--no-merge-points", "--keep-degenerate-faces", "--no-triangulate", "--orient-faces" };
-  return names;
+const OptionTable& SegmentCommandOptions(bool segment)
+{
+  static const OptionTable segmentTable = JoinLists(
+    OptionTable{
+      OutputOption("OUT.vtp", "the segmented mesh (.vtp .vtk .ply .stl .obj .off)"),
+      Valued("--labels", "OUT.seg", "one segment label per face, as the benchmark's .seg files"),
+      Valued("--split", "DIR", "also write each segment as a mesh of its own into DIR (see meshseg split)"),
+      Valued("--format", "off|ply|stl|obj|vtp|vtk", "the pieces' format with --split", "vtp"),
+      Integer("--segments", "K", "exactly K segments (one per connected component at least)", 0, 10000,
+        "an integer from 0 (automatic) to 10000", "0"),
+      Flag("--stats", "print counts and per-stage seconds as one JSON object"),
+      Flag("--quiet", "no progress on the terminal"),
+    },
+    SegmentationOptions());
+  static const OptionTable seedsTable = JoinLists(
+    OptionTable{
+      OutputOption("OUT.vtp", "the mesh with the feature points and seeds"),
+      Flag("--stats", "print counts and per-stage seconds as one JSON object"),
+      Flag("--quiet", "no progress on the terminal"),
+    },
+    SegmentationOptions());
+  return segment ? segmentTable : seedsTable;
+}
+}
+
+CommandSpec SegmentCommand()
+{
+  return { "segment", "INPUT [-o OUT.vtp] [--labels OUT.seg] [--split DIR] [options]",
+    "segment a mesh into parts (-o OUT.vtp, --labels OUT.seg, --split DIR, --stats)",
+    "Runs the point-guided segmentation (vtkMeshSegPointGuidedSegmentation) on INPUT (.off .ply .obj .stl\n"
+    ".vtp .vtk). At least one of -o, --labels, --split or --stats is needed.",
+    SegmentCommandOptions(true) };
+}
+
+CommandSpec SeedsCommand()
+{
+  return { "seeds", "INPUT -o OUT.vtp [options]",
+    "feature points and seeds of the point-guided method (-o OUT.vtp, --stats)",
+    "Runs the method up to its seeds: the output has the FeaturePoint and SeedId arrays.",
+    SegmentCommandOptions(false) };
 }
 
 bool ParseGeodesicMethod(const std::string& option, const std::string& name, int& method, std::string& error)
@@ -77,12 +144,11 @@ bool ParseGeodesicMethod(const std::string& option, const std::string& name, int
 bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation* filter, std::string& error)
 {
   std::vector<long long> ints;
-  double value = 0.0;
   if (opt.Has("--paper"))
   {
     filter->SetToPaperLiteral(); // first, so that the options below refine it
   }
-  if (std::optional<int> n; !IntegerOption(opt, "--max-seeds", 1, 1000, "an integer from 1 to 1000", n, error))
+  if (std::optional<int> n; !IntegerOption(opt, "--max-seeds", n, error))
   {
     return false;
   }
@@ -95,25 +161,23 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
     error = "give --radius-factor or --radius, not both";
     return false;
   }
-  if (opt.Has("--radius-factor"))
+  if (std::optional<double> v; !NumberOption(opt, "--radius-factor", v, error))
   {
-    if (!ParseNumber(opt.Get("--radius-factor"), value) || value < 0.0 || value > 1.0)
-    {
-      error = "--radius-factor must be a number from 0 to 1, got '" + opt.Get("--radius-factor") + "'";
-      return false;
-    }
-    filter->SetRadiusFactor(value);
+    return false;
   }
-  if (opt.Has("--radius"))
+  else if (v)
   {
-    if (!ParseNumber(opt.Get("--radius"), value) || value <= 0.0)
-    {
-      error = "--radius must be a positive number, got '" + opt.Get("--radius") + "'";
-      return false;
-    }
-    filter->SetRadius(value);
+    filter->SetRadiusFactor(*v);
   }
-  if (std::optional<int> n; !IntegerOption(opt, "--agd-sources", 1, 100000, "an integer from 1 to 100000", n, error))
+  if (std::optional<double> v; !NumberOption(opt, "--radius", v, error))
+  {
+    return false;
+  }
+  else if (v)
+  {
+    filter->SetRadius(*v);
+  }
+  if (std::optional<int> n; !IntegerOption(opt, "--agd-sources", n, error))
   {
     return false;
   }
@@ -121,7 +185,7 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
   {
     filter->SetNumberOfSamples(*n);
   }
-  if (std::optional<int> n; !IntegerOption(opt, "--threads", 0, 64, "an integer from 0 (automatic) to 64", n, error))
+  if (std::optional<int> n; !IntegerOption(opt, "--threads", n, error))
   {
     return false;
   }
@@ -129,7 +193,7 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
   {
     filter->SetNumberOfThreads(*n);
   }
-  if (std::optional<int> n; !IntegerOption(opt, "--sample-seeds", 0, 1000, "an integer from 0 to 1000", n, error))
+  if (std::optional<int> n; !IntegerOption(opt, "--sample-seeds", n, error))
   {
     return false;
   }
@@ -137,7 +201,7 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
   {
     filter->SetNumberOfSampleSeeds(*n);
   }
-  if (std::optional<int> n; !IntegerOption(opt, "--smooth", -1, 10000, "-1 (automatic), 0 (off) or a number of steps up to 10000", n, error))
+  if (std::optional<int> n; !IntegerOption(opt, "--smooth", n, error))
   {
     return false;
   }
@@ -145,16 +209,15 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
   {
     filter->SetSmoothingIterations(*n);
   }
-  if (opt.Has("--small-components"))
+  if (std::optional<double> v; !NumberOption(opt, "--small-components", v, error))
   {
-    if (!ParseNumber(opt.Get("--small-components"), value) || value < 0.0 || value > 0.99)
-    {
-      error = "--small-components must be a number from 0 to 0.99, got '" + opt.Get("--small-components") + "'";
-      return false;
-    }
-    filter->SetSmallComponentAreaFraction(value);
+    return false;
   }
-  if (std::optional<int> n; !IntegerOption(opt, "--boundary-rings", 0, 100, "an integer from 0 (off) to 100", n, error))
+  else if (v)
+  {
+    filter->SetSmallComponentAreaFraction(*v);
+  }
+  if (std::optional<int> n; !IntegerOption(opt, "--boundary-rings", n, error))
   {
     return false;
   }
@@ -283,21 +346,29 @@ std::string StatsJson(vtkPolyData* input, vtkPolyData* result, bool segments, do
 int Run(const Args& args, bool segment)
 {
   const auto start = Clock::now();
-  Options opt(args, ValuedOptions, FlagOptions);
+  const CommandSpec command = segment ? SegmentCommand() : SeedsCommand();
+  Options opt(args, command.Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
   }
-  const std::string out = opt.Get("-o", opt.Get("--output"));
+  const std::string out = opt.Get("--output");
   const std::string labels = opt.Get("--labels");
-  if (opt.Positional.size() != 1 || (!segment && out.empty()) || (segment && out.empty() && labels.empty() && !opt.Has("--stats")))
+  const std::string splitDir = opt.Get("--split");
+  if (opt.Positional.size() != 1 || (!segment && out.empty()) ||
+    (segment && out.empty() && labels.empty() && splitDir.empty() && !opt.Has("--stats")))
   {
-    return Fail(segment ? "usage: meshseg segment INPUT [-o OUT.vtp] [--labels OUT.seg] [--max-seeds N] "
-                          "[--radius-factor F | --radius R] [--agd-sources M] [--threads N] [--geodesic exact|heat|dijkstra] "
-                          "[--sample-seeds N] [--small-components F] [--smooth N] [--segments K] [--boundary-rings N] [--seeds ID,...] [--paper] [--no-merge-points] [--keep-degenerate-faces] "
-                          "[--no-triangulate] [--orient-faces] [--stats]"
-                        : "usage: meshseg seeds INPUT [--max-seeds N] [--radius-factor F | --radius R] "
-                          "[--sample-seeds N] [--small-components F] [--agd-sources M] [--geodesic exact|heat|dijkstra] -o OUT.vtp [--stats]");
+    return Fail("usage: meshseg " + command.Name + " " + command.Arguments + " (meshseg " + command.Name +
+      " --help lists the options)");
+  }
+  const std::string format = opt.Get("--format", "vtp");
+  if (opt.Has("--format") && splitDir.empty())
+  {
+    return Fail("--format sets the format of the pieces of --split DIR: give --split too");
+  }
+  if (!IsMeshFormat(format))
+  {
+    return Fail("--format must be off, ply, stl, obj, vtp or vtk, got '" + format + "'");
   }
   vtkNew<vtkMeshSegPointGuidedSegmentation> filter;
   std::string error;
@@ -305,17 +376,15 @@ int Run(const Args& args, bool segment)
   {
     return Fail(error);
   }
-  if (opt.Has("--segments"))
+  if (std::optional<int> k; !IntegerOption(opt, "--segments", k, error))
   {
-    std::vector<long long> k;
-    if (!segment || !ParseIdList(opt.Get("--segments"), k) || k.size() != 1 || k[0] < 0 || k[0] > 10000)
-    {
-      return Fail(segment ? "--segments must be an integer from 0 (automatic) to 10000, got '" +
-            opt.Get("--segments") + "'"
-                          : "--segments is an option of meshseg segment");
-    }
-    filter->SetNumberOfSegments(static_cast<int>(k[0]));
+    return Fail(error);
   }
+  else if (k)
+  {
+    filter->SetNumberOfSegments(*k);
+  }
+  TerminalProgress progress(filter, opt.Has("--quiet"));
   auto mesh = ReadMesh(opt.Positional[0], error);
   if (!mesh)
   {
@@ -373,6 +442,14 @@ int Run(const Args& args, bool segment)
       {
         std::remove(out.c_str()); // all outputs or none
       }
+      return Fail(error);
+    }
+  }
+  if (segment && !splitDir.empty())
+  {
+    int pieces = 0;
+    if (!WriteSegmentFiles(result, splitDir, format, "SegmentId", pieces, error))
+    {
       return Fail(error);
     }
   }

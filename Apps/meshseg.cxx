@@ -8,7 +8,8 @@
 //   meshseg geodesic INPUT --source ID[,ID...] [--method exact|heat|dijkstra] -o OUT.vtp
 //   meshseg curvature INPUT [--rings N] [--directions] -o OUT.vtp
 //   meshseg evaluate MESH PRED.seg TRUTH.seg [TRUTH.seg ...] [--json] [--match-segeval]
-//   meshseg benchmark DATADIR [--out DIR] [--seed-limit auto|by-model|by-category] [segment options]
+//   meshseg seeds | segment | split | batch | evaluate | benchmark ...
+//   meshseg COMMAND --help   (the command's options, from the table its parser uses)
 //
 // Errors go to standard error with a non-zero exit status.
 #include "CommandLine.h"
@@ -47,15 +48,27 @@
 namespace
 {
 using meshsegapp::Args;
+using meshsegapp::CommandSpec;
+using meshsegapp::Flag;
+using meshsegapp::Integer;
+using meshsegapp::Number;
+using meshsegapp::OutputOption;
+using meshsegapp::Valued;
 using meshsegapp::Fail;
 using meshsegapp::JsonEscape;
 using meshsegapp::IntegerOption;
 using meshsegapp::Options;
 using meshsegapp::ParseIdList;
 
+CommandSpec InfoCommand()
+{
+  return { "info", "INPUT [--json]", "print counts, bounds and arrays of a mesh (--json for JSON)", "",
+    { Flag("--json", "print one JSON object") } };
+}
+
 int CmdInfo(const Args& args)
 {
-  Options opt(args, {}, { "--json" });
+  Options opt(args, InfoCommand().Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
@@ -109,14 +122,21 @@ int CmdInfo(const Args& args)
   return 0;
 }
 
+CommandSpec ConvertCommand()
+{
+  return { "convert", "INPUT -o OUTPUT", "convert a mesh to .vtp, .vtk, .ply, .stl, .obj or .off (-o OUTPUT)",
+    "The output format is chosen by the extension of OUTPUT; arrays are kept where it holds them.",
+    { OutputOption("OUTPUT", "the converted mesh") } };
+}
+
 int CmdConvert(const Args& args)
 {
-  Options opt(args, { "-o", "--output" }, {});
+  Options opt(args, ConvertCommand().Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
   }
-  const std::string out = opt.Get("-o", opt.Get("--output"));
+  const std::string out = opt.Get("--output");
   if (opt.Positional.size() != 1 || out.empty())
   {
     return Fail("usage: meshseg convert INPUT -o OUTPUT");
@@ -130,14 +150,30 @@ int CmdConvert(const Args& args)
   return 0;
 }
 
+CommandSpec RenderCommand()
+{
+  return { "render", "INPUT -o OUT.png [--array NAME] [--categorical] [--size WxH] [--edges]",
+    "render a mesh to a PNG (-o OUT.png, --array NAME, --categorical)",
+    "Renders off screen. Without an X display it starts a virtual one (Xvfb) when installed,\n"
+    "and fails with a message otherwise.",
+    {
+      OutputOption("OUT.png", "the image"),
+      Valued("--array", "NAME", "colour by this cell or point array (cells first)"),
+      Flag("--categorical", "colour integer labels with distinct colours, neighbours never alike"),
+      Valued("--size", "WxH", "image size, each from 16 to 8192",
+        std::to_string(meshsegapp::RenderOptions().Width) + "x" + std::to_string(meshsegapp::RenderOptions().Height)),
+      Flag("--edges", "draw the mesh edges"),
+    } };
+}
+
 int CmdRender(const Args& args)
 {
-  Options opt(args, { "-o", "--output", "--array", "--size" }, { "--categorical", "--edges" });
+  Options opt(args, RenderCommand().Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
   }
-  const std::string out = opt.Get("-o", opt.Get("--output"));
+  const std::string out = opt.Get("--output");
   if (opt.Positional.size() != 1 || out.empty())
   {
     return Fail("usage: meshseg render INPUT -o OUT.png [--array NAME] [--categorical] [--size WxH] [--edges]");
@@ -166,14 +202,28 @@ int CmdRender(const Args& args)
   return 0;
 }
 
+CommandSpec GeodesicCommand()
+{
+  return { "geodesic", "INPUT --source ID[,ID...] [--method exact|heat|dijkstra] -o OUT.vtp",
+    "geodesic distance from source vertices (--source IDS, --method exact|heat|dijkstra)",
+    "Adds the point array GeodesicDistance (and NearestSource with --nearest-source).",
+    {
+      OutputOption("OUT.vtp", "the mesh with the distances"),
+      Valued("--source", "ID[,ID...]", "the source vertices"),
+      Valued("--method", "exact|heat|dijkstra", "geodesic distance method", "exact"),
+      Number("--max-distance", "D", "stop at this distance", 0.0, HUGE_VAL, true, "a positive number"),
+      Flag("--nearest-source", "also record the nearest source of each vertex"),
+    } };
+}
+
 int CmdGeodesic(const Args& args)
 {
-  Options opt(args, { "-o", "--output", "--source", "--method", "--max-distance" }, { "--nearest-source" });
+  Options opt(args, GeodesicCommand().Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
   }
-  const std::string out = opt.Get("-o", opt.Get("--output"));
+  const std::string out = opt.Get("--output");
   if (opt.Positional.size() != 1 || out.empty() || !opt.Has("--source"))
   {
     return Fail("usage: meshseg geodesic INPUT --source ID[,ID...] [--method exact|heat|dijkstra] "
@@ -192,16 +242,13 @@ int CmdGeodesic(const Args& args)
     return Fail(error);
   }
   filter->SetMethod(method);
-  if (opt.Has("--max-distance"))
+  if (std::optional<double> d; !meshsegapp::NumberOption(opt, "--max-distance", d, error))
   {
-    char* end = nullptr;
-    const std::string text = opt.Get("--max-distance");
-    const double d = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !(d > 0.0) || !std::isfinite(d))
-    {
-      return Fail("--max-distance must be a positive number, got '" + text + "'");
-    }
-    filter->SetMaximumDistance(d);
+    return Fail(error);
+  }
+  else if (d)
+  {
+    filter->SetMaximumDistance(*d);
   }
   filter->SetComputeNearestSource(opt.Has("--nearest-source"));
   auto mesh = meshsegapp::ReadMesh(opt.Positional[0], error);
@@ -226,21 +273,33 @@ int CmdGeodesic(const Args& args)
   return 0;
 }
 
+CommandSpec CurvatureCommand()
+{
+  return { "curvature", "INPUT [--rings N] [--directions] -o OUT.vtp",
+    "principal curvatures from a two-ring quadric fit (-o OUT.vtp)", "",
+    {
+      OutputOption("OUT.vtp", "the mesh with the curvature arrays"),
+      Integer("--rings", "N", "rings of neighbours in the fit", 1, 8, "an integer from 1 to 8",
+        std::to_string(vtkNew<vtkMeshSegCurvatures>()->GetNumberOfRings())),
+      Flag("--directions", "also the principal directions"),
+    } };
+}
+
 int CmdCurvature(const Args& args)
 {
-  Options opt(args, { "-o", "--output", "--rings" }, { "--directions" });
+  Options opt(args, CurvatureCommand().Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
   }
-  const std::string out = opt.Get("-o", opt.Get("--output"));
+  const std::string out = opt.Get("--output");
   if (opt.Positional.size() != 1 || out.empty())
   {
     return Fail("usage: meshseg curvature INPUT [--rings N] [--directions] -o OUT.vtp");
   }
   vtkNew<vtkMeshSegCurvatures> filter;
   std::string error;
-  if (std::optional<int> rings; !IntegerOption(opt, "--rings", 1, 8, "an integer from 1 to 8", rings, error))
+  if (std::optional<int> rings; !IntegerOption(opt, "--rings", rings, error))
   {
     return Fail(error);
   }
@@ -264,24 +323,24 @@ int CmdCurvature(const Args& args)
 
 struct Command
 {
-  const char* Name;
-  const char* Summary;
+  std::function<meshsegapp::CommandSpec()> Spec;
   std::function<int(const Args&)> Run;
 };
 
 const std::vector<Command>& Commands()
 {
   static const std::vector<Command> commands = {
-    { "info", "print counts, bounds and arrays of a mesh (--json for JSON)", CmdInfo },
-    { "convert", "convert a mesh to .vtp, .vtk, .ply or .stl (-o OUTPUT)", CmdConvert },
-    { "render", "render a mesh to a PNG (-o OUT.png, --array NAME, --categorical)", CmdRender },
-    { "geodesic", "geodesic distance from source vertices (--source IDS, --method exact|heat|dijkstra)", CmdGeodesic },
-    { "curvature", "principal curvatures from a two-ring quadric fit (-o OUT.vtp)", CmdCurvature },
-    { "seeds", "feature points and seeds of the point-guided method (-o OUT.vtp, --stats)", meshsegapp::CmdSeeds },
-    { "segment", "segment a mesh into parts (-o OUT.vtp, --labels OUT.seg, --stats)", meshsegapp::CmdSegment },
-    { "evaluate", "benchmark metrics of a .seg labelling against human ones (--json)", meshsegapp::CmdEvaluate },
-    { "benchmark", "segment and score every model of a benchmark folder (--out DIR: CSV, summary, PNGs)",
-      meshsegapp::CmdBenchmark },
+    { InfoCommand, CmdInfo },
+    { ConvertCommand, CmdConvert },
+    { RenderCommand, CmdRender },
+    { GeodesicCommand, CmdGeodesic },
+    { CurvatureCommand, CmdCurvature },
+    { meshsegapp::SeedsCommand, meshsegapp::CmdSeeds },
+    { meshsegapp::SegmentCommand, meshsegapp::CmdSegment },
+    { meshsegapp::SplitCommand, meshsegapp::CmdSplit },
+    { meshsegapp::BatchCommand, meshsegapp::CmdBatch },
+    { meshsegapp::EvaluateCommand, meshsegapp::CmdEvaluate },
+    { meshsegapp::BenchmarkCommand, meshsegapp::CmdBenchmark },
   };
   return commands;
 }
@@ -290,11 +349,13 @@ void PrintHelp(std::ostream& os)
 {
   os << "meshseg " << MESHSEG_VERSION << ": point-guided mesh segmentation (Jiao, Zhang, Wu 2015)\n\n"
      << "usage: meshseg COMMAND [ARGS...]\n"
+     << "       meshseg COMMAND --help\n"
      << "       meshseg --help | --version\n\n"
      << "commands:\n";
   for (const auto& c : Commands())
   {
-    os << "  " << c.Name << std::string(11 - std::strlen(c.Name), ' ') << c.Summary << "\n";
+    const meshsegapp::CommandSpec spec = c.Spec();
+    os << "  " << spec.Name << std::string(11 - spec.Name.size(), ' ') << spec.Summary << "\n";
   }
   os << "\nInput meshes: .off .ply .obj .stl .vtp .vtk (chosen by extension).\n";
 }
@@ -321,8 +382,15 @@ int main(int argc, char* argv[])
   Args rest(argv + 2, argv + argc);
   for (const auto& c : Commands())
   {
-    if (first == c.Name)
+    const meshsegapp::CommandSpec spec = c.Spec();
+    if (first == spec.Name)
     {
+      if (std::find(rest.begin(), rest.end(), "--help") != rest.end() ||
+        std::find(rest.begin(), rest.end(), "-h") != rest.end())
+      {
+        meshsegapp::PrintCommandHelp(spec, std::cout);
+        return 0;
+      }
       return c.Run(rest);
     }
   }

@@ -17,3 +17,10 @@ set_tests_properties(MeshSegTool-benchmark PROPERTIES LABELS "tool")
 if (MESHSEG_RENDER_ENV)
   set_property(TEST MeshSegTool-benchmark APPEND PROPERTY ENVIRONMENT "${MESHSEG_RENDER_ENV}")
 endif ()
+
+# meshseg batch: jobs, resumption, a bad mesh, --split.
+add_test(NAME MeshSegTool-batch
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_batch.py"
+          "$<TARGET_FILE:meshseg>" "${CMAKE_CURRENT_SOURCE_DIR}/../../Data"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary/batch")
+set_tests_properties(MeshSegTool-batch PROPERTIES LABELS "tool" PROCESSORS 2)

@@ -269,4 +269,19 @@ rc, stdout, err = run("benchmark", data, "--out", os.path.join(tmp, "missing"))
 check(rc != 0 and "3_2.seg" in err and os.path.exists(os.path.join(tmp, "missing", "summary.md")),
       "a missing human segmentation fails that model (named), the others are still reported")
 
+# Without a display and without Xvfb: the scores are written, the PNGs are
+# not, one message says why and the exit status is 1 (never a core dump).
+import subprocess  # noqa: E402
+env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+env["PATH"] = "/nonexistent"
+headless = os.path.join(tmp, "headless")
+p = subprocess.run([os.path.abspath(exe), "benchmark", data, "--out", headless], env=env, capture_output=True,
+                   text=True, timeout=300)
+check(p.returncode == 1 and "no X display" in p.stderr and "xvfb" in p.stderr,
+      "benchmark without a display: exit status 1 and a message (status %d)" % p.returncode)
+check(os.path.exists(os.path.join(headless, "models.csv")) and os.path.exists(os.path.join(headless, "summary.md")),
+      "benchmark without a display still writes models.csv and summary.md")
+check(not any(f.endswith(".png") for f in os.listdir(headless)) if os.path.isdir(headless) else False,
+      "benchmark without a display writes no PNG")
+
 finish()

@@ -1,9 +1,13 @@
-"""Tests of the meshseg command-line tool: help, version, info, convert, render, errors.
+"""Tests of the meshseg command-line tool: help, version, info, convert, render, split,
+progress, rendering without a display, errors.
 
 usage: test_cli.py MESHSEG DATA_DIR TEMP_DIR
 """
 import json
 import os
+import pty
+import re
+import subprocess
 import sys
 
 from tooltest import check, finish, runner
@@ -17,12 +21,35 @@ rc, out, err = run("--help")
 check(rc == 0 and "commands:" in out, "--help exits 0 and lists commands")
 for sub in ("info", "convert", "render"):
     check(("  " + sub) in out, "--help lists " + sub)
+out_help = out
 rc, out, err = run("--version")
 check(rc == 0 and out.startswith("meshseg ") and "VTK" in out, "--version: " + out.strip())
 rc, out, err = run()
 check(rc != 0, "no arguments exits non-zero")
 rc, out, err = run("frobnicate")
 check(rc != 0 and "unknown command" in err, "unknown command exits non-zero")
+
+# Each command's --help: its usage and options, exit status 0; every option it
+# lists is one the parser knows (a bad value is refused by name, a flag is not
+# "unknown"), so the help and the parser cannot drift apart.
+commands = re.findall(r"^  ([a-z]+) ", out_help, re.M)
+check(len(commands) >= 11 and "split" in commands and "batch" in commands, "--help lists the commands: %s" % commands)
+for sub in commands:
+    rc, out, err = run(sub, "--help")
+    check(rc == 0 and out.startswith("usage: meshseg " + sub) and "options:" in out, sub + " --help")
+    options = re.findall(r"^  (?:-[a-z], )?(--[a-z-]+)( [A-Z|a-z,.0-9]+)?  ", out, re.M)
+    check(len(options) >= 2, sub + " --help lists options")
+    for name, value in options:
+        if name == "--help":
+            continue
+        args = [sub, name] + (["\x01bad"] if value else [])
+        rc, o, e = run(*args)
+        check("unknown option" not in e, "%s %s: the parser knows the option --help lists" % (sub, name))
+rc, out, err = run("segment", "--help")
+for text in ("--max-seeds N", "default 10", "an integer from 1 to 1000", "--split DIR", "--quiet", "default -1"):
+    check(text in out, "segment --help says " + text)
+rc, out, err = run("segment", "x.off", "--frobnicate")
+check(rc != 0 and "unknown option --frobnicate" in err and "--help" in err, "unknown options point to --help")
 
 
 def info(path):
@@ -301,5 +328,71 @@ if rc == 0:
         check(f.read(8) == b"\x89PNG\r\n\x1a\n", "the PNG has a PNG signature")
 rc, out, err = run("render", os.path.join(data, "animal.off"), "-o", png, "--array", "Nope")
 check(rc != 0 and "Nope" in err, "render with a missing array is refused")
+
+# Rendering without a display: a virtual one (Xvfb) started by the tool, or,
+# without Xvfb, a one-line message and exit status 1 (never a core dump).
+nodisplay = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+png2 = os.path.join(tmp, "animal-nodisplay.png")
+p = subprocess.run([exe, "render", os.path.join(data, "animal.off"), "-o", png2, "--size", "64x64"],
+                   env=nodisplay, capture_output=True, text=True, timeout=120)
+check(p.returncode == 0 and os.path.exists(png2), "render without DISPLAY starts Xvfb: " + p.stderr.strip())
+for env, what in ((dict(nodisplay, PATH="/nonexistent"), "DISPLAY unset"),
+                  (dict(nodisplay, PATH="/nonexistent", DISPLAY=":93"), "DISPLAY :93 not running")):
+    p = subprocess.run([os.path.abspath(exe), "render", os.path.join(data, "animal.off"), "-o", os.path.join(tmp, "no.png")],
+                       env=env, capture_output=True, text=True, timeout=120)
+    check(p.returncode == 1 and len(p.stderr.strip().splitlines()) == 1 and "no X display" in p.stderr
+          and "xvfb" in p.stderr and not os.path.exists(os.path.join(tmp, "no.png")),
+          "render with %s and no Xvfb: exit 1 and one line: %s (status %d)" % (what, p.stderr.strip(), p.returncode))
+
+# Segments as meshes of their own: meshseg segment --split and meshseg split.
+seg_vtp = os.path.join(tmp, "animal-seg.vtp")
+rc, out, err = run("segment", os.path.join(data, "animal.off"), "-o", seg_vtp, "--split", os.path.join(tmp, "pieces"),
+                   "--format", "off", "--stats")
+stats = json.loads(out) if rc == 0 else {}
+pieces = sorted(os.listdir(os.path.join(tmp, "pieces"))) if rc == 0 else []
+check(rc == 0 and len(pieces) == stats.get("segments") and all(re.match(r"segment-\d+\.off$", f) for f in pieces),
+      "segment --split writes one .off per segment: %s %s" % (pieces, err.strip()))
+faces = [info(os.path.join(tmp, "pieces", f)) for f in pieces]
+check(animal is not None and sum(f["cells"] for f in faces if f) == animal["cells"], "the pieces hold every face once")
+for fmt in ("vtp", "ply", "stl", "obj", "vtk"):
+    d = os.path.join(tmp, "split-" + fmt)
+    rc, out, err = run("split", seg_vtp, "-o", d, "--format", fmt)
+    files = sorted(os.listdir(d)) if rc == 0 else []
+    check(rc == 0 and len(files) == stats.get("segments"), "split --format %s: %d files %s" % (fmt, len(files), err.strip()))
+    got = [info(os.path.join(d, f)) for f in files]
+    check(animal is not None and sum(g["cells"] for g in got if g) == animal["cells"], "split ." + fmt + " keeps every face")
+rc, out, err = run("info", os.path.join(tmp, "split-vtp", "segment-0.vtp"))
+check("cell array: vtkOriginalCellIds" in out and "point array: vtkOriginalPointIds" in out and "cell array: SegmentId" in out,
+      "a .vtp piece has its original ids and the input's arrays")
+rc, out, err = run("split", os.path.join(data, "animal.off"), "-o", os.path.join(tmp, "split-none"))
+check(rc != 0 and "SegmentId" in err, "split of a mesh without labels is refused: " + err.strip())
+rc, out, err = run("split", seg_vtp, "-o", os.path.join(tmp, "split-x"), "--format", "xyz")
+check(rc != 0 and "--format" in err, "split with an unknown format is refused")
+rc, out, err = run("segment", os.path.join(data, "animal.off"), "--labels", os.path.join(tmp, "x.seg"), "--format", "ply")
+check(rc != 0 and "--split" in err, "--format without --split is refused")
+
+# Progress: drawn on standard error when it is a terminal, nothing otherwise
+# or with --quiet.
+rc, out, err = run("segment", os.path.join(data, "animal.off"), "--stats")
+check(rc == 0 and err == "", "no progress when standard error is not a terminal")
+for quiet in (False, True):
+    master, slave = pty.openpty()
+    p = subprocess.run([exe, "segment", os.path.join(data, "animal.off"), "--stats"] + (["--quiet"] if quiet else []),
+                       stdout=subprocess.PIPE, stderr=slave, timeout=120)
+    os.close(slave)
+    drawn = b""
+    try:
+        while True:
+            chunk = os.read(master, 4096)
+            if not chunk:
+                break
+            drawn += chunk
+    except OSError:
+        pass
+    os.close(master)
+    if quiet:
+        check(p.returncode == 0 and drawn == b"", "--quiet: no progress on a terminal")
+    else:
+        check(p.returncode == 0 and b"%" in drawn and b"meshseg [" in drawn, "progress on a terminal: %r" % drawn[-80:])
 
 finish()
