@@ -202,6 +202,14 @@ set(MESHSEG_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
 set(MESHSEG_PYTHONPATH "${CMAKE_BINARY_DIR}/lib/python3/dist-packages")
 set(MESHSEG_PLUGIN_FILE "${CMAKE_BINARY_DIR}/lib/paraview-plugins/MeshSeg/MeshSeg.so")
 
+# Installed layout (cmake --install build --prefix P, and the Debian
+# package): P/lib holds the library, P/lib/cmake/MeshSeg the CMake package,
+# P/lib/python3/dist-packages/meshseg the Python package,
+# P/lib/paraview-plugins the plugin, P/bin the tool. Each finds the library
+# relative to itself.
+set(MESHSEG_INCLUDE_INSTALL_DIR "include/MeshSeg")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+
 set(_meshseg_module_tests "${BUILD_TESTING}")
 if (MESHSEG_ENABLE_FUZZING)
   set(_meshseg_module_tests OFF)
@@ -219,6 +227,7 @@ vtk_module_build(
   LIBRARY_DESTINATION         "lib"
   RUNTIME_DESTINATION         "bin"
   CMAKE_DESTINATION           "lib/cmake/MeshSeg"
+  HEADERS_DESTINATION         "${MESHSEG_INCLUDE_INSTALL_DIR}"
   HIERARCHY_DESTINATION       "lib/vtk/hierarchy/MeshSeg"
   TEST_DIRECTORY_NAME         "../Testing"
   TEST_INPUT_DATA_DIRECTORY   "${CMAKE_CURRENT_SOURCE_DIR}/Testing"
@@ -253,7 +262,27 @@ if (MESHSEG_HAVE_PARAVIEW AND NOT MESHSEG_ENABLE_FUZZING)
     RUNTIME_DESTINATION   "bin"
     LIBRARY_DESTINATION   "lib"
     LIBRARY_SUBDIRECTORY  "paraview-plugins"
+    PLUGINS_FILE_NAME     "MeshSeg.plugins.xml"
+    AUTOLOAD              MeshSeg
+    ADD_INSTALL_RPATHS    ON
+    INSTALL_HEADERS       OFF
     TARGET                MeshSeg::Plugins)
+endif ()
+
+# The CMake package: find_package(MeshSeg) gives MeshSeg::Filters.
+include(CMakePackageConfigHelpers)
+set(MESHSEG_CONFIG_VTK_COMPONENTS "CommonCore CommonDataModel CommonExecutionModel")
+set(_meshseg_cmake_dir "${CMAKE_BINARY_DIR}/lib/cmake/MeshSeg")
+configure_package_config_file("${CMAKE_CURRENT_SOURCE_DIR}/CMake/MeshSegConfig.cmake.in"
+  "${CMAKE_BINARY_DIR}/CMakeFiles/MeshSegConfig.cmake"
+  INSTALL_DESTINATION "lib/cmake/MeshSeg")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/CMakeFiles/MeshSegConfigVersion.cmake"
+  VERSION "${MeshSeg_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/CMakeFiles/MeshSegConfig.cmake" "${CMAKE_BINARY_DIR}/CMakeFiles/MeshSegConfigVersion.cmake"
+  DESTINATION "lib/cmake/MeshSeg")
+install(FILES LICENSE README.md DESTINATION "share/doc/meshseg")
+if (MESHSEG_HAVE_PARAVIEW)
+  include(CMake/MeshSegPackaging.cmake)
 endif ()
 
 if (NOT MESHSEG_ENABLE_FUZZING)

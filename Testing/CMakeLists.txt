@@ -11,3 +11,14 @@ if (MESHSEG_STANDALONE)
     add_subdirectory(ParaView)
   endif ()
 endif ()
+
+# The install: into a temporary prefix, then used from there (Install/).
+# Not in the sanitizer build: an outside program would need the ASan runtime.
+if (MESHSEG_STANDALONE AND MESHSEG_WRAP_PYTHON AND MESHSEG_HAVE_PARAVIEW AND NOT MESHSEG_ENABLE_SANITIZERS)
+  find_program(MESHSEG_INSTALL_TEST_PVBATCH NAMES pvbatch)
+  add_test(NAME MeshSegInstall
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Install/test_install.py"
+      "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/Testing/Temporary/install"
+      "${Python3_EXECUTABLE}" "${MESHSEG_INSTALL_TEST_PVBATCH}")
+  set_tests_properties(MeshSegInstall PROPERTIES LABELS "install" TIMEOUT 600 PROCESSORS 2)
+endif ()

@@ -72,22 +72,16 @@ function (meshseg_skipped_test name reason)
   set_tests_properties("${name}" PROPERTIES LABELS "paraview" SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endfunction ()
 
-# Abort from the GUI: a test plugin (AbortClicker/; install component "testing") clicks the
+# Abort from the GUI: a test plugin (AbortClicker/, never installed) clicks the
 # status bar's abort button while Point Guided Segmentation runs on a
 # Loop-subdivided animal (96k faces); TestGUIAbort.py says what is checked.
 # Needs the plugin's GUI part (Qt 5 development files, see Plugin/CMakeLists.txt).
 if (MESHSEG_PARAVIEW AND MESHSEG_PARAVIEW_GUI)
-  paraview_plugin_scan(
-    PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/AbortClicker/paraview.plugin"
-    PROVIDES_PLUGINS  _meshseg_test_plugins
-    ENABLE_BY_DEFAULT ON)
-  paraview_plugin_build(
-    PLUGINS               ${_meshseg_test_plugins}
-    AUTOLOAD              ""
-    LIBRARY_SUBDIRECTORY  "paraview-test-plugins"
-    TARGET                MeshSeg::TestPlugins
-    PLUGINS_COMPONENT     "testing"
-    INSTALL_HEADERS       OFF)
+  # Built by its own folder, excluded from `all` and so from the install
+  # (cmake --install skips such folders); a target of `all` builds it.
+  add_subdirectory(TestPlugins EXCLUDE_FROM_ALL)
+  add_custom_target(MeshSegTestPlugins ALL)
+  add_dependencies(MeshSegTestPlugins MeshSegTestAbortClicker)
   set(_meshseg_clicker
     "${CMAKE_BINARY_DIR}/lib/paraview-test-plugins/MeshSegTestAbortClicker/MeshSegTestAbortClicker.so")
   # GUIAbort: paraview.simple in the GUI; GUIAbortApply: the clicks replayed
