@@ -248,7 +248,9 @@ if (MESHSEG_WRAP_PYTHON)
   configure_file(
     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Python/__init__.py.in"
     "${MESHSEG_PYTHONPATH}/meshseg/__init__.py" @ONLY)
-  install(FILES "${MESHSEG_PYTHONPATH}/meshseg/__init__.py"
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Filters/Python/arrays.py"
+    "${MESHSEG_PYTHONPATH}/meshseg/arrays.py" COPYONLY)
+  install(FILES "${MESHSEG_PYTHONPATH}/meshseg/__init__.py" "${MESHSEG_PYTHONPATH}/meshseg/arrays.py"
     DESTINATION "lib/python3/dist-packages/meshseg")
 endif ()
 

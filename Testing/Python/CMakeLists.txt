@@ -21,6 +21,17 @@ foreach (_t IN ITEMS TestPythonImport TestSegmentationMetrics TestDocumentedDefa
   endif ()
 endforeach ()
 
+# meshseg.segment (numpy) against the tool, from both interpreters.
+add_test(NAME MeshSegPython-TestNumpySegment
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestNumpySegment.py" "$<TARGET_FILE:meshseg>")
+set_tests_properties(MeshSegPython-TestNumpySegment PROPERTIES ENVIRONMENT "${_meshseg_py_env}" LABELS "python")
+if (MESHSEG_PVPYTHON)
+  add_test(NAME MeshSegPython-TestNumpySegment-pvpython
+    COMMAND "${MESHSEG_PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestNumpySegment.py"
+      "$<TARGET_FILE:meshseg>")
+  set_tests_properties(MeshSegPython-TestNumpySegment-pvpython PROPERTIES ENVIRONMENT "${_meshseg_py_env}" LABELS "python")
+endif ()
+
 # The scripts of Examples/Python, each run as the README says (PYTHONPATH set
 # to the build's package folder), writing into the build tree.
 set(_meshseg_examples_dir "${CMAKE_CURRENT_SOURCE_DIR}/../../Examples/Python")
