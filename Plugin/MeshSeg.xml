@@ -804,8 +804,8 @@
       </InputProperty>
       <StringVectorProperty name="SegmentArray" label="Segment Array"
                             command="SetInputArrayToProcess" number_of_elements="5"
-                            element_types="0 0 0 0 2" default_values="0 0 0 1 SegmentId">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+                            element_types="0 0 0 0 2" default_values="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>

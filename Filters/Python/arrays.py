@@ -130,7 +130,7 @@ def segment(points, faces, **options):
     _configure(segmentation, options)
     segmentation.SetInputData(mesh)
     errors = _Errors(segmentation)
-    segmentation.Update()
+    segmentation.UpdatePiece(0, 1, 0)  # this mesh alone, even under MPI (see read_polydata)
     errors.raise_if_any("cannot segment the mesh")
     result = segmentation.GetOutput()
     cell_labels = result.GetCellData().GetArray("SegmentId")
@@ -159,12 +159,9 @@ def segment(points, faces, **options):
     return Segmentation(labels, seeds, stats)
 
 
-def read_mesh(path):
-    """Reads a mesh (.off .ply .obj .stl .vtp .vtk) into (points, faces):
-    an (n, 3) float array and an (m, k) int array of vertex ids when every
-    face has k corners, else a list of int arrays. Vertex and line cells are
-    not faces and are left out; triangle strips are refused (convert them with
-    `meshseg convert` first)."""
+def read_polydata(path):
+    """Reads a mesh (.off .ply .obj .stl .vtp .vtk) into a vtkPolyData, the
+    reader chosen by extension (for .off, vtkMeshSegOFFReader, as the tool)."""
     from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
     from vtkmodules.vtkIOLegacy import vtkPolyDataReader
     from vtkmodules.vtkIOPLY import vtkPLYReader
@@ -180,11 +177,23 @@ def read_mesh(path):
     reader = readers[ext]()
     reader.SetFileName(path)
     errors = _Errors(reader)
-    reader.Update()
+    # The whole mesh, as one piece: under pvbatch --mpi an Update() would ask
+    # for this rank's piece (the MeshSeg reader reads on rank 0 only).
+    reader.UpdatePiece(0, 1, 0)
     errors.raise_if_any("cannot read %r" % path)
     mesh = reader.GetOutput()
     if mesh is None or mesh.GetNumberOfPoints() == 0:
         raise RuntimeError("cannot read %r: no points" % path)
+    return mesh
+
+
+def read_mesh(path):
+    """Reads a mesh (.off .ply .obj .stl .vtp .vtk) into (points, faces):
+    an (n, 3) float array and an (m, k) int array of vertex ids when every
+    face has k corners, else a list of int arrays. Vertex and line cells are
+    not faces and are left out; triangle strips are refused (convert them with
+    `meshseg convert` first)."""
+    mesh = read_polydata(path)
     if mesh.GetNumberOfStrips() > 0:
         raise ValueError("%r has triangle strips: convert it with `meshseg convert` first" % path)
     points = numpy_support.vtk_to_numpy(mesh.GetPoints().GetData()).astype(numpy.float64, copy=True)

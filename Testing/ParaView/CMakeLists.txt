@@ -134,6 +134,17 @@ else ()
   meshseg_skipped_test(MeshSegParaView-MPISegmentation
     "mpiexec not found (Debian: apt-get install mpi-default-bin)")
 endif ()
+# The batch of Examples/Python/batch_segment.py on 2 ranks against meshseg batch.
+if (MESHSEG_MPIEXEC AND MESHSEG_PVBATCH)
+  add_test(NAME MeshSegParaView-MPIBatch
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestMPIBatch.py" "${MESHSEG_MPIEXEC}"
+      "${MESHSEG_PVBATCH}" "$<TARGET_FILE:meshseg>" "${CMAKE_CURRENT_SOURCE_DIR}/../../Data"
+      "${CMAKE_CURRENT_SOURCE_DIR}/../../Examples/Python" "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi-batch")
+  set_tests_properties(MeshSegParaView-MPIBatch PROPERTIES
+    LABELS "paraview;mpi" TIMEOUT 300 PROCESSORS 2 ENVIRONMENT "${_meshseg_pv_env}")
+else ()
+  meshseg_skipped_test(MeshSegParaView-MPIBatch "mpiexec or pvbatch not found (Debian: apt-get install mpi-default-bin)")
+endif ()
 if (MESHSEG_MPIEXEC AND MESHSEG_PVSERVER AND MESHSEG_PVPYTHON)
   add_test(NAME MeshSegParaView-ClientServerMPI
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunWithServer.py"

@@ -40,3 +40,31 @@ lo, hi = geo.PointData["GeodesicDistance"].GetRange()
 assert lo == 0.0 and hi > 1.0, (lo, hi)
 assert geo.PointData["MeanCurvature"] is not None  # passed through
 print("geometry filters applied")
+
+# Split Segments: one block per segment, named after it; Extract Block takes
+# one of them out. (The segmentation is updated first, so that the panel's
+# array list, made from its data, holds SegmentId.)
+seg = PointGuidedSegmentation(Input=reader)  # noqa: F405
+seg.UpdatePipeline()
+split = SplitSegments(Input=seg)  # noqa: F405
+assert list(split.SegmentArray) == ["CELLS", "SegmentId"], split.SegmentArray
+split.UpdatePipeline()
+count = int(seg.FieldData["NumberOfSegments"].GetRange()[0])
+info = split.GetDataInformation()
+assert info.GetDataSetTypeAsString() == "vtkPartitionedDataSetCollection", info.GetDataSetTypeAsString()
+assert info.GetNumberOfDataSets() == count and info.GetNumberOfCells() == 6000, (info.GetNumberOfDataSets(), count)
+labels = servermanager.Fetch(seg).GetCellData().GetArray("SegmentId")  # noqa: F405
+for label in (0, count - 1):
+    one = ExtractBlock(Input=split, Selectors=["/Root/Segment%d" % label])  # noqa: F405
+    one.UpdatePipeline()
+    expected = sum(1 for c in range(6000) if labels.GetTuple1(c) == label)
+    got = one.GetDataInformation().GetNumberOfCells()
+    assert got == expected, ("Segment%d" % label, got, expected)
+view2 = CreateRenderView()  # noqa: F405
+display = Show(split, view2)  # noqa: F405
+ColorBy(display, ("FIELD", "vtkBlockColors"))  # noqa: F405
+view2.ResetCamera()
+Render(view2)  # noqa: F405
+SaveScreenshot(os.path.join(os.environ["MESHSEG_TEMP_DIR"], "TestLoadPluginSplit.png"), view2,  # noqa: F405
+               ImageResolution=[480, 360])
+print("segments split into %d blocks" % count)
