@@ -283,6 +283,7 @@ write_basic_package_version_file("${CMAKE_BINARY_DIR}/CMakeFiles/MeshSegConfigVe
 install(FILES "${CMAKE_BINARY_DIR}/CMakeFiles/MeshSegConfig.cmake" "${CMAKE_BINARY_DIR}/CMakeFiles/MeshSegConfigVersion.cmake"
   DESTINATION "lib/cmake/MeshSeg")
 install(FILES LICENSE README.md DESTINATION "share/doc/meshseg")
+install(DIRECTORY Examples/Python/ DESTINATION "share/doc/meshseg/examples" FILES_MATCHING PATTERN "*.py")
 if (MESHSEG_HAVE_PARAVIEW)
   include(CMake/MeshSegPackaging.cmake)
 endif ()

@@ -4,16 +4,20 @@
 #include "vtkMeshSegCoreMesh.h"
 #include "vtkMeshSegFilterSupport.h"
 #include "vtkMeshSegOutputArrays.h"
+#include "vtkMeshSegSplitSegments.h"
 
 #include "meshseg/Pipeline.h"
 #include "meshseg/Topology.h"
 
+#include "vtkCellData.h"
 #include "vtkDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPartitionedDataSetCollection.h"
 #include "vtkPolyData.h"
 
 #include <algorithm>
@@ -44,7 +48,7 @@ struct vtkMeshSegPointGuidedSegmentation::CachedStages
 vtkMeshSegPointGuidedSegmentation::vtkMeshSegPointGuidedSegmentation()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
   // The defaults live in the core, in one place.
   const meshseg::PipelineOptions defaults;
   vtkMeshSegInternal::SetCurvatureOptions(this, defaults.Curvature);
@@ -71,6 +75,60 @@ void vtkMeshSegPointGuidedSegmentation::SetNumberOfSegments(int count)
     this->Modified();
     this->ChangingSegmentCount = false;
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkMeshSegPointGuidedSegmentation::SetGenerateSegmentBlocks(bool generate)
+{
+  if (generate != this->GenerateSegmentBlocks)
+  {
+    this->GenerateSegmentBlocks = generate;
+    this->ChangingSegmentCount = true; // the cached stages stay valid
+    this->Modified();
+    this->ChangingSegmentCount = false;
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPartitionedDataSetCollection* vtkMeshSegPointGuidedSegmentation::GetSegmentBlocksOutput()
+{
+  return vtkPartitionedDataSetCollection::SafeDownCast(this->GetOutputDataObject(2));
+}
+
+//------------------------------------------------------------------------------
+int vtkMeshSegPointGuidedSegmentation::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 2)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPartitionedDataSetCollection");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+//------------------------------------------------------------------------------
+int vtkMeshSegPointGuidedSegmentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  const int status = this->Superclass::RequestData(request, inputVector, outputVector);
+  auto* blocks = vtkPartitionedDataSetCollection::GetData(outputVector, 2);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!blocks)
+  {
+    return status;
+  }
+  blocks->Initialize();
+  if (status && this->GenerateSegmentBlocks && !this->GetAbortExecute() && output &&
+    output->GetCellData()->GetArray("SegmentId"))
+  {
+    vtkNew<vtkPolyData> segmented;
+    segmented->ShallowCopy(output);
+    vtkNew<vtkMeshSegSplitSegments> split;
+    split->SetInputData(segmented);
+    split->Update();
+    blocks->ShallowCopy(split->GetOutput());
+  }
+  return status;
 }
 
 //------------------------------------------------------------------------------
@@ -253,6 +311,7 @@ void vtkMeshSegPointGuidedSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfRings: " << this->NumberOfRings << "\n";
   os << indent << "FitLinearTerms: " << (this->FitLinearTerms ? "On" : "Off") << "\n";
+  os << indent << "GenerateSegmentBlocks: " << (this->GenerateSegmentBlocks ? "On" : "Off") << "\n";
   os << indent << "FeaturePointMode: " << GetFeaturePointModeName(this->FeaturePointMode) << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

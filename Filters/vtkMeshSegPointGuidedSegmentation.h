@@ -58,6 +58,8 @@
 #include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
 
+class vtkPartitionedDataSetCollection;
+
 class MESHSEGFILTERS_EXPORT vtkMeshSegPointGuidedSegmentation : public vtkMeshSegMeshAlgorithm
 {
 public:
@@ -214,11 +216,31 @@ public:
   /// The seeds as vertices (output port 1).
   vtkPolyData* GetSeedsOutput();
 
+  ///@{
+  /**
+   * Also output each segment as a mesh of its own, on output port 2: a
+   * vtkPartitionedDataSetCollection with one block per segment, as
+   * vtkMeshSegSplitSegments makes from output 0 (blocks "Segment 0", ...,
+   * with their cells, arrays and original ids). Default off: port 2 is an
+   * empty collection. Like NumberOfSegments, changing it alone does not
+   * recompute the stages. Under MPI each rank's blocks hold its own piece.
+   */
+  void SetGenerateSegmentBlocks(bool generate);
+  vtkGetMacro(GenerateSegmentBlocks, bool);
+  vtkBooleanMacro(GenerateSegmentBlocks, bool);
+  ///@}
+
+  /// The segments as blocks (output port 2; see GenerateSegmentBlocks).
+  vtkPartitionedDataSetCollection* GetSegmentBlocksOutput();
+
 protected:
   vtkMeshSegPointGuidedSegmentation();
   ~vtkMeshSegPointGuidedSegmentation() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int ExecuteMesh(vtkPolyData* mesh, vtkDataSet* points, vtkPolyData* output,
     vtkPolyData* secondOutput) override;
   const char* GetActionDescription() const override;
@@ -227,6 +249,7 @@ protected:
   // calls compare with the current value).
   int NumberOfRings = 0;
   bool FitLinearTerms = false;
+  bool GenerateSegmentBlocks = false;
   int FeaturePointMode = 0;
   int NumberOfSamples = 0;
   int NumberOfThreads = 0;

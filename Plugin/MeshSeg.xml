@@ -571,6 +571,11 @@
         <IntRangeDomain name="range" min="0" max="100" />
         <Documentation>0: automatic. K: exactly K segments (one per connected component at least), cut from the merge hierarchy kept in the output (the slider goes to 100; the filter takes up to 10000). Changing only this re-executes at once: the curvature, geodesics, seeds and assignment of the last run are reused.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="GenerateSegmentBlocks" label="Segments As Blocks"
+                         command="SetGenerateSegmentBlocks" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Also output each segment as a block of its own (output Segment Blocks: Segment 0, Segment 1, ..., with their cells, arrays and original ids; as Split Segments makes them). Changing only this re-executes at once.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SmoothingIterations" label="Smoothing Iterations"
                          command="SetSmoothingIterations" number_of_elements="1" default_values="-1"
                          panel_visibility="advanced">
@@ -734,8 +739,10 @@
       </DoubleVectorProperty>
       <OutputPort name="Segments" index="0" />
       <OutputPort name="Seeds" index="1" />
+      <OutputPort name="Segment Blocks" index="2" />
       <PropertyGroup label="Segments">
         <Property name="NumberOfSegments" />
+        <Property name="GenerateSegmentBlocks" />
         <Property name="SmoothingIterations" />
       </PropertyGroup>
       <PropertyGroup label="Seeds">

@@ -24,6 +24,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 
 #include <set>
 #include <string>
@@ -135,6 +136,31 @@ int TestSplitSegments(int, char*[])
     "the animal: as many blocks as segments");
   CHECK(split->GetOutput()->GetFieldData()->GetArray("NumberOfSegments") != nullptr,
     "the input's field data is the collection's");
+
+  // The one-shot filter's third output: empty by default; with
+  // GenerateSegmentBlocks the blocks of the split filter, without the
+  // stages being computed again.
+  CHECK(segmentation->GetSegmentBlocksOutput()->GetNumberOfPartitionedDataSets() == 0,
+    "GenerateSegmentBlocks off: output 2 is empty");
+  segmentation->GenerateSegmentBlocksOn();
+  segmentation->Update();
+  vtkPartitionedDataSetCollection* blocks = segmentation->GetSegmentBlocksOutput();
+  CheckSplit(segmentation->GetOutput(), blocks, "SegmentId", "output 2");
+  CHECK(blocks->GetNumberOfPartitionedDataSets() == split->GetOutput()->GetNumberOfPartitionedDataSets(),
+    "output 2 has the split filter's blocks");
+  auto* names = vtkStringArray::SafeDownCast(
+    segmentation->GetOutput()->GetFieldData()->GetAbstractArray("StageNames"));
+  vtkDataArray* reused = segmentation->GetOutput()->GetFieldData()->GetArray("StageReused");
+  bool curvatureReused = false;
+  for (vtkIdType i = 0; names && reused && i < names->GetNumberOfValues() && i < reused->GetNumberOfTuples(); ++i)
+  {
+    curvatureReused = curvatureReused || (names->GetValue(i) == "curvature" && reused->GetTuple1(i) == 1.0);
+  }
+  CHECK(curvatureReused, "turning GenerateSegmentBlocks on reuses the cached stages");
+  segmentation->GenerateSegmentBlocksOff();
+  segmentation->Update();
+  CHECK(segmentation->GetSegmentBlocksOutput()->GetNumberOfPartitionedDataSets() == 0,
+    "GenerateSegmentBlocks off again: output 2 is empty");
 
   // Vertices, lines, a quad and a strip; labels with gaps and a negative one;
   // another label array chosen by name; original ids off.

@@ -68,3 +68,11 @@ Render(view2)  # noqa: F405
 SaveScreenshot(os.path.join(os.environ["MESHSEG_TEMP_DIR"], "TestLoadPluginSplit.png"), view2,  # noqa: F405
                ImageResolution=[480, 360])
 print("segments split into %d blocks" % count)
+
+# The one-shot filter's third output, Segment Blocks: the same blocks.
+seg.SegmentsAsBlocks = 1  # GenerateSegmentBlocks
+seg.UpdatePipeline()
+blocks = seg.GetDataInformation(2)
+assert blocks.GetDataSetTypeAsString() == "vtkPartitionedDataSetCollection", blocks.GetDataSetTypeAsString()
+assert blocks.GetNumberOfDataSets() == count and blocks.GetNumberOfCells() == 6000, blocks.GetNumberOfDataSets()
+print("segment blocks on output port 2")
