@@ -143,87 +143,55 @@ bool ParseGeodesicMethod(const std::string& option, const std::string& name, int
 
 bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation* filter, std::string& error)
 {
+  using Filter = vtkMeshSegPointGuidedSegmentation;
   std::vector<long long> ints;
   if (opt.Has("--paper"))
   {
     filter->SetToPaperLiteral(); // first, so that the options below refine it
-  }
-  if (std::optional<int> n; !IntegerOption(opt, "--max-seeds", n, error))
-  {
-    return false;
-  }
-  else if (n)
-  {
-    filter->SetMaximumNumberOfSeeds(*n);
   }
   if (opt.Has("--radius-factor") && opt.Has("--radius"))
   {
     error = "give --radius-factor or --radius, not both";
     return false;
   }
-  if (std::optional<double> v; !NumberOption(opt, "--radius-factor", v, error))
+  // The numeric options and the property each sets (their ranges are in
+  // SegmentationOptions()).
+  const std::pair<const char*, void (Filter::*)(int)> integers[] = {
+    { "--max-seeds", &Filter::SetMaximumNumberOfSeeds },
+    { "--agd-sources", &Filter::SetNumberOfSamples },
+    { "--threads", &Filter::SetNumberOfThreads },
+    { "--sample-seeds", &Filter::SetNumberOfSampleSeeds },
+    { "--smooth", &Filter::SetSmoothingIterations },
+    { "--boundary-rings", &Filter::SetBoundaryRefinementRings },
+  };
+  for (const auto& [name, set] : integers)
   {
-    return false;
+    std::optional<int> n;
+    if (!IntegerOption(opt, name, n, error))
+    {
+      return false;
+    }
+    if (n)
+    {
+      (filter->*set)(*n);
+    }
   }
-  else if (v)
+  const std::pair<const char*, void (Filter::*)(double)> numbers[] = {
+    { "--radius-factor", &Filter::SetRadiusFactor },
+    { "--radius", &Filter::SetRadius },
+    { "--small-components", &Filter::SetSmallComponentAreaFraction },
+  };
+  for (const auto& [name, set] : numbers)
   {
-    filter->SetRadiusFactor(*v);
-  }
-  if (std::optional<double> v; !NumberOption(opt, "--radius", v, error))
-  {
-    return false;
-  }
-  else if (v)
-  {
-    filter->SetRadius(*v);
-  }
-  if (std::optional<int> n; !IntegerOption(opt, "--agd-sources", n, error))
-  {
-    return false;
-  }
-  else if (n)
-  {
-    filter->SetNumberOfSamples(*n);
-  }
-  if (std::optional<int> n; !IntegerOption(opt, "--threads", n, error))
-  {
-    return false;
-  }
-  else if (n)
-  {
-    filter->SetNumberOfThreads(*n);
-  }
-  if (std::optional<int> n; !IntegerOption(opt, "--sample-seeds", n, error))
-  {
-    return false;
-  }
-  else if (n)
-  {
-    filter->SetNumberOfSampleSeeds(*n);
-  }
-  if (std::optional<int> n; !IntegerOption(opt, "--smooth", n, error))
-  {
-    return false;
-  }
-  else if (n)
-  {
-    filter->SetSmoothingIterations(*n);
-  }
-  if (std::optional<double> v; !NumberOption(opt, "--small-components", v, error))
-  {
-    return false;
-  }
-  else if (v)
-  {
-    filter->SetSmallComponentAreaFraction(*v);
-  }
-  if (std::optional<int> n; !IntegerOption(opt, "--boundary-rings", n, error))
-  {
-    return false;
-  }
-  else if (n)
-  {
-    filter->SetBoundaryRefinementRings(*n);
+    std::optional<double> v;
+    if (!NumberOption(opt, name, v, error))
+    {
+      return false;
+    }
+    if (v)
+    {
+      (filter->*set)(*v);
+    }
   }
   if (opt.Has("--agd-all"))
   {
