@@ -450,6 +450,7 @@ int CmdBatch(const Args& args)
       std::cerr << "meshseg batch: " << job.Name << " failed: " << job.Error << "\n";
     }
   }
+  bar.Update(fraction(), label(), true); // the last state, then the summary line
   bar.Finish();
   const std::string summary = (fs::path(out) / "summary.csv").string();
   if (!WriteSummary(summary, jobs))

@@ -6,7 +6,9 @@ usage: test_batch.py MESHSEG DATA_DIR TEMP_DIR
 """
 import csv
 import os
+import pty
 import shutil
+import subprocess
 import sys
 
 from tooltest import check, finish, runner
@@ -86,6 +88,26 @@ for name in ("animal", "cup"):
     check(rc == 0 and len(pieces) == int(rows[name]["segments"]) and all(p.endswith(".ply") for p in pieces),
           "--split: %s's %d pieces" % (name, len(pieces)))
 check(out == "", "--quiet prints nothing")
+
+# On a terminal: one progress line (meshes done, a bar), redrawn in place,
+# instead of a line per mesh.
+master, slave = pty.openpty()
+p = subprocess.run([exe, "batch", os.path.join(inputs, "animal.off"), os.path.join(inputs, "cup.off"), "--out",
+                    os.path.join(tmp, "out-tty"), "--jobs", "2"], stdout=subprocess.PIPE, stderr=slave, timeout=300)
+os.close(slave)
+drawn = b""
+try:
+    while True:
+        chunk = os.read(master, 4096)
+        if not chunk:
+            break
+        drawn += chunk
+except OSError:
+    pass
+os.close(master)
+check(p.returncode == 0 and b"meshseg batch 2/2 [" in drawn and b"\r" in drawn and b"100%" in drawn,
+      "a terminal gets a progress bar: %r" % drawn[-120:])
+check(not any(line.startswith(b"[") for line in p.stdout.splitlines()), "no line per mesh on a terminal")
 
 # Errors before any work.
 rc, out, err = run("batch", inputs)
