@@ -6,12 +6,10 @@ usage: test_batch.py MESHSEG DATA_DIR TEMP_DIR
 """
 import csv
 import os
-import pty
 import shutil
-import subprocess
 import sys
 
-from tooltest import check, finish, runner
+from tooltest import check, finish, run_on_terminal, runner
 
 exe, data, tmp = sys.argv[1:4]
 shutil.rmtree(tmp, ignore_errors=True)
@@ -91,23 +89,11 @@ check(out == "", "--quiet prints nothing")
 
 # On a terminal: one progress line (meshes done, a bar), redrawn in place,
 # instead of a line per mesh.
-master, slave = pty.openpty()
-p = subprocess.run([exe, "batch", os.path.join(inputs, "animal.off"), os.path.join(inputs, "cup.off"), "--out",
-                    os.path.join(tmp, "out-tty"), "--jobs", "2"], stdout=subprocess.PIPE, stderr=slave, timeout=300)
-os.close(slave)
-drawn = b""
-try:
-    while True:
-        chunk = os.read(master, 4096)
-        if not chunk:
-            break
-        drawn += chunk
-except OSError:
-    pass
-os.close(master)
-check(p.returncode == 0 and b"meshseg batch 2/2 [" in drawn and b"\r" in drawn and b"100%" in drawn,
+rc, stdout, drawn = run_on_terminal([exe, "batch", os.path.join(inputs, "animal.off"), os.path.join(inputs, "cup.off"),
+                                     "--out", os.path.join(tmp, "out-tty"), "--jobs", "2"])
+check(rc == 0 and b"meshseg batch 2/2 [" in drawn and b"\r" in drawn and b"100%" in drawn,
       "a terminal gets a progress bar: %r" % drawn[-120:])
-check(not any(line.startswith(b"[") for line in p.stdout.splitlines()), "no line per mesh on a terminal")
+check(not any(line.startswith(b"[") for line in stdout.splitlines()), "no line per mesh on a terminal")
 
 # Errors before any work.
 rc, out, err = run("batch", inputs)

@@ -5,12 +5,11 @@ usage: test_cli.py MESHSEG DATA_DIR TEMP_DIR
 """
 import json
 import os
-import pty
 import re
 import subprocess
 import sys
 
-from tooltest import check, finish, runner
+from tooltest import check, finish, run_on_terminal, runner
 
 exe, data, tmp = sys.argv[1:4]
 os.makedirs(tmp, exist_ok=True)
@@ -376,23 +375,11 @@ check(rc != 0 and "--split" in err, "--format without --split is refused")
 rc, out, err = run("segment", os.path.join(data, "animal.off"), "--stats")
 check(rc == 0 and err == "", "no progress when standard error is not a terminal")
 for quiet in (False, True):
-    master, slave = pty.openpty()
-    p = subprocess.run([exe, "segment", os.path.join(data, "animal.off"), "--stats"] + (["--quiet"] if quiet else []),
-                       stdout=subprocess.PIPE, stderr=slave, timeout=120)
-    os.close(slave)
-    drawn = b""
-    try:
-        while True:
-            chunk = os.read(master, 4096)
-            if not chunk:
-                break
-            drawn += chunk
-    except OSError:
-        pass
-    os.close(master)
+    status, _, drawn = run_on_terminal([exe, "segment", os.path.join(data, "animal.off"), "--stats"]
+                                       + (["--quiet"] if quiet else []), timeout=120)
     if quiet:
-        check(p.returncode == 0 and drawn == b"", "--quiet: no progress on a terminal")
+        check(status == 0 and drawn == b"", "--quiet: no progress on a terminal")
     else:
-        check(p.returncode == 0 and b"%" in drawn and b"meshseg [" in drawn, "progress on a terminal: %r" % drawn[-80:])
+        check(status == 0 and b"%" in drawn and b"meshseg [" in drawn, "progress on a terminal: %r" % drawn[-80:])
 
 finish()
