@@ -421,7 +421,17 @@ int CmdBatch(const Args& args)
     }
     bar.Update(fraction(), label(), true);
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    pid_t pid = 0;
+    // On a terminal, the line's clock keeps ticking while the jobs run.
+    while (bar.Active() && (pid = waitpid(-1, &status, WNOHANG)) == 0)
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      bar.Update(fraction(), label());
+    }
+    if (!bar.Active())
+    {
+      pid = waitpid(-1, &status, 0);
+    }
     if (pid < 0)
     {
       break; // no children left (cannot happen while `running` is not empty)
