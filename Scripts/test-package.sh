@@ -3,7 +3,7 @@
 # DEB), installs it with apt-get as a user would, checks what was installed
 # (the tool, the Python package from Debian's python3 and pvpython, the plugin
 # in pvbatch through the profile script, find_package(MeshSeg) from /usr)
-# and removes the package again, whatever happened.
+# and purges the package again (files and dpkg's record), whatever happened.
 #   bash Scripts/test-package.sh        (after bash Scripts/test.sh; BUILD_DIR as there)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -25,7 +25,7 @@ echo "test-package: built $(basename "$deb"): $(dpkg-deb -f "$deb" Depends)"
 
 work="$(mktemp -d)"
 remove() {
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get remove -y -q meshseg > "$work/remove.log" 2>&1 || cat "$work/remove.log"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get purge -y -q meshseg > "$work/remove.log" 2>&1 || cat "$work/remove.log"
   rm -rf "$work"
 }
 trap remove EXIT
@@ -64,11 +64,12 @@ check "find_package(MeshSeg) from /usr" bash -c \
 
 trap - EXIT
 remove
-if [ -e /usr/bin/meshseg ] || [ -d /usr/lib/python3/dist-packages/meshseg ]; then
-  echo "FAILED: apt-get remove left files behind"
+if [ -e /usr/bin/meshseg ] || [ -d /usr/lib/python3/dist-packages/meshseg ] ||
+  [ -e /etc/profile.d/meshseg-paraview.sh ] || dpkg-query -W meshseg > /dev/null 2>&1; then
+  echo "FAILED: apt-get purge left files or dpkg's record behind"
   failures=$((failures + 1))
 else
-  echo "ok: apt-get remove meshseg removes it"
+  echo "ok: apt-get purge meshseg removes every file"
 fi
 if [ "$failures" -ne 0 ]; then
   echo "test-package: $failures check(s) failed"
