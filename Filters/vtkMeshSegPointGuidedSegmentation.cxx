@@ -71,9 +71,7 @@ void vtkMeshSegPointGuidedSegmentation::SetNumberOfSegments(int count)
   if (count != this->NumberOfSegments)
   {
     this->NumberOfSegments = count;
-    this->ChangingSegmentCount = true;
-    this->Modified();
-    this->ChangingSegmentCount = false;
+    this->ModifiedKeepingCachedStages();
   }
 }
 
@@ -83,9 +81,7 @@ void vtkMeshSegPointGuidedSegmentation::SetGenerateSegmentBlocks(bool generate)
   if (generate != this->GenerateSegmentBlocks)
   {
     this->GenerateSegmentBlocks = generate;
-    this->ChangingSegmentCount = true; // the cached stages stay valid
-    this->Modified();
-    this->ChangingSegmentCount = false;
+    this->ModifiedKeepingCachedStages();
   }
 }
 
@@ -135,10 +131,18 @@ int vtkMeshSegPointGuidedSegmentation::RequestData(
 void vtkMeshSegPointGuidedSegmentation::Modified()
 {
   this->Superclass::Modified();
-  if (!this->ChangingSegmentCount)
+  if (!this->KeepingCachedStages)
   {
     this->OptionsTime = this->GetMTime();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkMeshSegPointGuidedSegmentation::ModifiedKeepingCachedStages()
+{
+  this->KeepingCachedStages = true;
+  this->Modified();
+  this->KeepingCachedStages = false;
 }
 
 //------------------------------------------------------------------------------

@@ -282,8 +282,11 @@ private:
   // NumberOfSegments changed since (same input, same other options).
   struct CachedStages;
   std::unique_ptr<CachedStages> Cache;
-  vtkMTimeType OptionsTime = 0; // of the last change but of NumberOfSegments
-  bool ChangingSegmentCount = false;
+  vtkMTimeType OptionsTime = 0; // of the last change that invalidates Cache
+  bool KeepingCachedStages = false;
+  /// Modified() for a change that leaves the cached stages valid
+  /// (NumberOfSegments, GenerateSegmentBlocks).
+  void ModifiedKeepingCachedStages();
 
   vtkMeshSegPointGuidedSegmentation(const vtkMeshSegPointGuidedSegmentation&) = delete;
   void operator=(const vtkMeshSegPointGuidedSegmentation&) = delete;
