@@ -65,9 +65,8 @@ bool CollectInputs(const std::vector<std::string>& inputs, std::vector<Job>& job
       for (const auto& entry : fs::directory_iterator(input, ec))
       {
         const std::string path = entry.path().string();
-        const std::string ext = Extension(path);
-        if (entry.is_regular_file() && (ext == "off" || ext == "ply" || ext == "obj" || ext == "stl" ||
-                                         ext == "vtp" || ext == "vtk"))
+        const std::string ext = Extension(path); // ReadMesh reads what WriteMesh writes
+        if (entry.is_regular_file() && IsMeshFormat(ext))
         {
           files.push_back(path);
         }
@@ -109,27 +108,30 @@ bool CollectInputs(const std::vector<std::string>& inputs, std::vector<Job>& job
   return error.empty();
 }
 
-/// The integer after `"key": ` in a one-line JSON object, or -1.
-long long JsonInteger(const std::string& json, const std::string& key)
-{
-  const std::string tag = "\"" + key + "\": ";
-  const auto at = json.find(tag);
-  return at == std::string::npos ? -1 : std::atoll(json.c_str() + at + tag.size());
-}
-
-double JsonTotalSeconds(const std::string& json)
-{
-  const std::string tag = "\"total\": ";
-  const auto at = json.rfind(tag);
-  return at == std::string::npos ? 0.0 : std::atof(json.c_str() + at + tag.size());
-}
-
 std::string ReadFile(const std::string& path)
 {
   std::ifstream is(path);
   std::stringstream ss;
   ss << is.rdbuf();
   return ss.str();
+}
+
+/// The number after `"key": ` in the one-line JSON of `segment --stats`
+/// (each key appears once), or `missing`.
+double JsonNumber(const std::string& json, const std::string& key, double missing)
+{
+  const std::string tag = "\"" + key + "\": ";
+  const auto at = json.find(tag);
+  return at == std::string::npos ? missing : std::atof(json.c_str() + at + tag.size());
+}
+
+/// The counts and seconds of `job` from its `segment --stats` file.
+void ReadStats(Job& job, const std::string& statsFile)
+{
+  const std::string json = ReadFile(statsFile);
+  job.Faces = static_cast<long long>(JsonNumber(json, "faces", -1.0));
+  job.Segments = static_cast<long long>(JsonNumber(json, "segments", -1.0));
+  job.Seconds = JsonNumber(json, "total", 0.0);
 }
 
 /// The last non-empty line of `text`, without the tool's "meshseg: error: ".
@@ -221,10 +223,7 @@ void Finish(Job& job, const JobFiles& files, int status, double seconds)
   job.Seconds = seconds;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
   {
-    const std::string json = ReadFile(files.PartialStats);
-    job.Faces = JsonInteger(json, "faces");
-    job.Segments = JsonInteger(json, "segments");
-    job.Seconds = JsonTotalSeconds(json); // as a skipped mesh reports it on the next run
+    ReadStats(job, files.PartialStats); // its own total, as a skipped mesh reports it on the next run
     job.Status = "ok";
     std::rename(files.PartialStats.c_str(), files.Stats.c_str());
     std::remove(files.Errors.c_str());
@@ -276,10 +275,9 @@ CommandSpec BatchCommand()
         Integer("--jobs", "N", "meshes segmented at the same time", 0, 256,
           "an integer from 0 (one per core) to 256", "1"),
         Flag("--split", "also write each mesh's segments as meshes of their own into DIR/<name>/"),
-        Valued("--format", "off|ply|stl|obj|vtp|vtk", "the pieces' format with --split", "vtp"),
+        PieceFormatOption("the pieces' format with --split"),
         Flag("--force", "segment again the meshes done by an earlier run"),
-        Integer("--segments", "K", "exactly K segments per mesh", 0, 10000, "an integer from 0 (automatic) to 10000",
-          "0"),
+        SegmentCountOption(),
         Flag("--quiet", "no progress bar on the terminal, no line per mesh"),
       },
       SegmentationOptions()) };
@@ -296,7 +294,7 @@ int CmdBatch(const Args& args)
   const std::string out = opt.Get("--out");
   if (opt.Positional.empty() || out.empty())
   {
-    return Fail("usage: meshseg batch " + command.Arguments + " (meshseg batch --help lists the options)");
+    return UsageError(command);
   }
   std::string error;
   std::optional<int> jobsOption, segments;
@@ -304,10 +302,10 @@ int CmdBatch(const Args& args)
   {
     return Fail(error);
   }
-  const std::string format = opt.Get("--format", "vtp");
-  if (!IsMeshFormat(format))
+  std::string format;
+  if (!PieceFormat(opt, format, error))
   {
-    return Fail("--format must be off, ply, stl, obj, vtp or vtk, got '" + format + "'");
+    return Fail(error);
   }
   if (opt.Has("--seeds"))
   {
@@ -336,18 +334,7 @@ int CmdBatch(const Args& args)
   const int parallel = std::max(1, std::min<int>(jobsOption ? (*jobsOption == 0 ? static_cast<int>(cores) : *jobsOption) : 1,
     static_cast<int>(jobs.size())));
   // The arguments of every `segment` run besides its input and outputs.
-  std::vector<std::string> common = { "--stats", "--quiet" };
-  for (const OptionSpec& option : SegmentationOptions())
-  {
-    if (opt.Has(option.Name))
-    {
-      common.push_back(option.Name);
-      if (!option.Value.empty())
-      {
-        common.push_back(opt.Get(option.Name));
-      }
-    }
-  }
+  std::vector<std::string> common = JoinLists({ "--stats", "--quiet" }, GivenSegmentationOptions(opt));
   if (segments)
   {
     common.insert(common.end(), { "--segments", std::to_string(*segments) });
@@ -370,11 +357,8 @@ int CmdBatch(const Args& args)
     totalBytes += jobs[i].Bytes;
     if (done)
     {
-      const std::string json = ReadFile(files.Stats);
+      ReadStats(jobs[i], files.Stats);
       jobs[i].Status = "skipped";
-      jobs[i].Faces = JsonInteger(json, "faces");
-      jobs[i].Segments = JsonInteger(json, "segments");
-      jobs[i].Seconds = JsonTotalSeconds(json);
       doneBytes += jobs[i].Bytes;
     }
     else

@@ -248,7 +248,7 @@ int CmdBenchmark(const Args& args)
   }
   if (opt.Positional.size() != 1)
   {
-    return Fail("usage: meshseg benchmark " + command.Arguments);
+    return UsageError(command);
   }
   if (opt.Has("--seeds"))
   {
@@ -271,13 +271,9 @@ int CmdBenchmark(const Args& args)
   {
     return Fail("give --max-seeds or --seed-limit " + settings.SeedLimit + ", not both");
   }
-  for (const OptionSpec& option : SegmentationOptions())
+  for (const std::string& arg : GivenSegmentationOptions(opt))
   {
-    if (opt.Has(option.Name))
-    {
-      settings.SegmentOptions += (settings.SegmentOptions.empty() ? "" : " ") + option.Name +
-        (option.Value.empty() ? "" : " " + opt.Get(option.Name));
-    }
+    settings.SegmentOptions += (settings.SegmentOptions.empty() ? "" : " ") + arg;
   }
   std::string error;
   {

@@ -51,7 +51,7 @@ inline std::string FormatNumber(double value)
   return os.str();
 }
 
-/// A value option (the bounds are set with Between / Above).
+/// An option with a value of any text.
 inline OptionSpec Valued(std::string name, std::string value, std::string help, std::string def = std::string())
 {
   OptionSpec o;
@@ -252,6 +252,13 @@ inline int Fail(const std::string& message)
   return 1;
 }
 
+/// Fails with `command`'s usage line.
+inline int UsageError(const CommandSpec& command)
+{
+  return Fail("usage: meshseg " + command.Name + " " + command.Arguments + " (meshseg " + command.Name +
+    " --help lists the options)");
+}
+
 inline std::string JsonEscape(const std::string& s)
 {
   std::string out;
@@ -305,7 +312,6 @@ inline bool ParseIdList(const std::string& text, std::vector<long long>& ids)
   }
   return !ids.empty();
 }
-
 
 /// Parses a finite number; false on anything else.
 inline bool ParseNumber(const std::string& text, double& value)

@@ -50,6 +50,21 @@ CommandSpec BatchCommand();
 /// a new vtkMeshSegPointGuidedSegmentation.
 const OptionTable& SegmentationOptions();
 
+/// The segment options given in `opt`, as the arguments that give them again
+/// ("--max-seeds", "8", "--paper", ...), in the table's order.
+std::vector<std::string> GivenSegmentationOptions(const Options& opt);
+
+/// `--segments K` (exactly K segments) of segment and batch.
+OptionSpec SegmentCountOption();
+
+/// `--format` of the pieces (split, segment --split, batch --split), with
+/// what it applies to.
+OptionSpec PieceFormatOption(const std::string& help);
+
+/// The value of `--format` (default vtp); false with `error` when it is not
+/// a format WriteMesh writes.
+bool PieceFormat(const Options& opt, std::string& format, std::string& error);
+
 /// The file name of the piece of label `label`: "segment-3.ply"
 /// ("no-segment.ply" for a negative label).
 std::string SegmentFileName(long long label, const std::string& format);

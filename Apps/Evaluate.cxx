@@ -98,7 +98,7 @@ int CmdEvaluate(const Args& args)
   }
   if (opt.Positional.size() < 3)
   {
-    return Fail("usage: meshseg evaluate " + command.Arguments);
+    return UsageError(command);
   }
   std::string error;
   auto mesh = ReadMesh(opt.Positional[0], error);

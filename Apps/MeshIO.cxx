@@ -26,6 +26,7 @@
 #include "vtkPolyDataWriter.h"
 #include "vtkSTLReader.h"
 #include "vtkSTLWriter.h"
+#include "vtkTriangleStrip.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -280,38 +281,35 @@ bool WriteOFF(vtkPolyData* mesh, const std::string& path)
     return false;
   }
   os.precision(17);
-  vtkIdType faces = mesh->GetNumberOfPolys();
+  // The strips' triangles, every other one turned to keep the orientation.
+  vtkNew<vtkCellArray> stripTriangles;
   vtkCellArray* strips = mesh->GetStrips();
   vtkIdType npts = 0;
   const vtkIdType* pts = nullptr;
   for (strips->InitTraversal(); strips->GetNextCell(npts, pts);)
   {
-    faces += std::max<vtkIdType>(npts - 2, 0);
+    vtkTriangleStrip::DecomposeStrip(static_cast<int>(npts), pts, stripTriangles);
   }
-  os << "OFF\n" << mesh->GetNumberOfPoints() << " " << faces << " 0\n";
+  vtkCellArray* polys = mesh->GetPolys();
+  os << "OFF\n"
+     << mesh->GetNumberOfPoints() << " " << polys->GetNumberOfCells() + stripTriangles->GetNumberOfCells()
+     << " 0\n";
   double p[3];
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
     mesh->GetPoint(i, p);
     os << p[0] << " " << p[1] << " " << p[2] << "\n";
   }
-  vtkCellArray* polys = mesh->GetPolys();
-  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  for (vtkCellArray* faces : { polys, stripTriangles.GetPointer() })
   {
-    os << npts;
-    for (vtkIdType j = 0; j < npts; ++j)
+    for (faces->InitTraversal(); faces->GetNextCell(npts, pts);)
     {
-      os << " " << pts[j];
-    }
-    os << "\n";
-  }
-  for (strips->InitTraversal(); strips->GetNextCell(npts, pts);)
-  {
-    for (vtkIdType j = 0; j + 2 < npts; ++j)
-    {
-      // Every other triangle of a strip is turned to keep the orientation.
-      const vtkIdType a = pts[j], b = pts[j + 1], c = pts[j + 2];
-      os << "3 " << (j % 2 ? b : a) << " " << (j % 2 ? a : b) << " " << c << "\n";
+      os << npts;
+      for (vtkIdType j = 0; j < npts; ++j)
+      {
+        os << " " << pts[j];
+      }
+      os << "\n";
     }
   }
   return static_cast<bool>(os.flush());

@@ -37,7 +37,8 @@ bool RunAlgorithm(vtkAlgorithm* algorithm, std::string& error);
  */
 vtkSmartPointer<vtkPolyData> RunPointFilter(vtkPolyDataAlgorithm* filter, vtkPolyData* mesh, std::string& error);
 
-/// Whether WriteMesh writes files of extension `ext` (vtp vtk ply stl obj off).
+/// Whether ReadMesh reads and WriteMesh writes files of extension `ext`
+/// (vtp vtk ply stl obj off).
 bool IsMeshFormat(const std::string& ext);
 
 /**

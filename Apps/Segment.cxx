@@ -81,6 +81,29 @@ const OptionTable& SegmentationOptions()
   return table;
 }
 
+std::vector<std::string> GivenSegmentationOptions(const Options& opt)
+{
+  std::vector<std::string> given;
+  for (const OptionSpec& option : SegmentationOptions())
+  {
+    if (opt.Has(option.Name))
+    {
+      given.push_back(option.Name);
+      if (!option.Value.empty())
+      {
+        given.push_back(opt.Get(option.Name));
+      }
+    }
+  }
+  return given;
+}
+
+OptionSpec SegmentCountOption()
+{
+  return Integer("--segments", "K", "exactly K segments (one per connected component at least)", 0, 10000,
+    "an integer from 0 (automatic) to 10000", "0");
+}
+
 namespace
 {
 const OptionTable& SegmentCommandOptions(bool segment)
@@ -90,9 +113,8 @@ const OptionTable& SegmentCommandOptions(bool segment)
       OutputOption("OUT.vtp", "the segmented mesh (.vtp .vtk .ply .stl .obj .off)"),
       Valued("--labels", "OUT.seg", "one segment label per face, as the benchmark's .seg files"),
       Valued("--split", "DIR", "also write each segment as a mesh of its own into DIR (see meshseg split)"),
-      Valued("--format", "off|ply|stl|obj|vtp|vtk", "the pieces' format with --split", "vtp"),
-      Integer("--segments", "K", "exactly K segments (one per connected component at least)", 0, 10000,
-        "an integer from 0 (automatic) to 10000", "0"),
+      PieceFormatOption("the pieces' format with --split"),
+      SegmentCountOption(),
       Flag("--stats", "print counts and per-stage seconds as one JSON object"),
       Flag("--quiet", "no progress on the terminal"),
     },
@@ -326,20 +348,18 @@ int Run(const Args& args, bool segment)
   if (opt.Positional.size() != 1 || (!segment && out.empty()) ||
     (segment && out.empty() && labels.empty() && splitDir.empty() && !opt.Has("--stats")))
   {
-    return Fail("usage: meshseg " + command.Name + " " + command.Arguments + " (meshseg " + command.Name +
-      " --help lists the options)");
+    return UsageError(command);
   }
-  const std::string format = opt.Get("--format", "vtp");
   if (opt.Has("--format") && splitDir.empty())
   {
     return Fail("--format sets the format of the pieces of --split DIR: give --split too");
   }
-  if (!IsMeshFormat(format))
+  std::string format, error;
+  if (!PieceFormat(opt, format, error))
   {
-    return Fail("--format must be off, ply, stl, obj, vtp or vtk, got '" + format + "'");
+    return Fail(error);
   }
   vtkNew<vtkMeshSegPointGuidedSegmentation> filter;
-  std::string error;
   if (!ConfigureSegmentation(opt, filter, error))
   {
     return Fail(error);

@@ -22,6 +22,22 @@
 
 namespace meshsegapp
 {
+OptionSpec PieceFormatOption(const std::string& help)
+{
+  return Valued("--format", "off|ply|stl|obj|vtp|vtk", help, "vtp");
+}
+
+bool PieceFormat(const Options& opt, std::string& format, std::string& error)
+{
+  format = opt.Get("--format", "vtp");
+  if (!IsMeshFormat(format))
+  {
+    error = "--format must be off, ply, stl, obj, vtp or vtk, got '" + format + "'";
+    return false;
+  }
+  return true;
+}
+
 std::string SegmentFileName(long long label, const std::string& format)
 {
   return (label < 0 ? std::string("no-segment") : "segment-" + std::to_string(label)) + "." + format;
@@ -76,7 +92,7 @@ CommandSpec SplitCommand()
     "in INPUT) where the format holds arrays (.vtp, .vtk).",
     {
       OutputOption("DIR", "the folder to write the pieces into (made when missing)"),
-      Valued("--format", "off|ply|stl|obj|vtp|vtk", "the pieces' file format", "vtp"),
+      PieceFormatOption("the pieces' file format"),
       Valued("--array", "NAME", "the cell array of segment labels", "SegmentId"),
     } };
 }
@@ -92,14 +108,13 @@ int CmdSplit(const Args& args)
   const std::string dir = opt.Get("--output");
   if (opt.Positional.size() != 1 || dir.empty())
   {
-    return Fail("usage: meshseg split " + command.Arguments);
+    return UsageError(command);
   }
-  const std::string format = opt.Get("--format", "vtp");
-  if (!IsMeshFormat(format))
+  std::string format, error;
+  if (!PieceFormat(opt, format, error))
   {
-    return Fail("--format must be off, ply, stl, obj, vtp or vtk, got '" + format + "'");
+    return Fail(error);
   }
-  std::string error;
   auto mesh = ReadMesh(opt.Positional[0], error);
   if (!mesh)
   {

@@ -68,14 +68,15 @@ CommandSpec InfoCommand()
 
 int CmdInfo(const Args& args)
 {
-  Options opt(args, InfoCommand().Options);
+  const CommandSpec command = InfoCommand();
+  Options opt(args, command.Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
   }
   if (opt.Positional.size() != 1)
   {
-    return Fail("usage: meshseg info INPUT [--json]");
+    return meshsegapp::UsageError(command);
   }
   std::string error;
   auto mesh = meshsegapp::ReadMesh(opt.Positional[0], error);
@@ -131,7 +132,8 @@ CommandSpec ConvertCommand()
 
 int CmdConvert(const Args& args)
 {
-  Options opt(args, ConvertCommand().Options);
+  const CommandSpec command = ConvertCommand();
+  Options opt(args, command.Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
@@ -139,7 +141,7 @@ int CmdConvert(const Args& args)
   const std::string out = opt.Get("--output");
   if (opt.Positional.size() != 1 || out.empty())
   {
-    return Fail("usage: meshseg convert INPUT -o OUTPUT");
+    return meshsegapp::UsageError(command);
   }
   std::string error;
   auto mesh = meshsegapp::ReadMesh(opt.Positional[0], error);
@@ -168,7 +170,8 @@ CommandSpec RenderCommand()
 
 int CmdRender(const Args& args)
 {
-  Options opt(args, RenderCommand().Options);
+  const CommandSpec command = RenderCommand();
+  Options opt(args, command.Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
@@ -176,7 +179,7 @@ int CmdRender(const Args& args)
   const std::string out = opt.Get("--output");
   if (opt.Positional.size() != 1 || out.empty())
   {
-    return Fail("usage: meshseg render INPUT -o OUT.png [--array NAME] [--categorical] [--size WxH] [--edges]");
+    return meshsegapp::UsageError(command);
   }
   meshsegapp::RenderOptions ro;
   ro.ArrayName = opt.Get("--array");
@@ -204,7 +207,8 @@ int CmdRender(const Args& args)
 
 CommandSpec GeodesicCommand()
 {
-  return { "geodesic", "INPUT --source ID[,ID...] [--method exact|heat|dijkstra] -o OUT.vtp",
+  return { "geodesic",
+    "INPUT --source ID[,ID...] [--method exact|heat|dijkstra] [--max-distance D] [--nearest-source] -o OUT.vtp",
     "geodesic distance from source vertices (--source IDS, --method exact|heat|dijkstra)",
     "Adds the point array GeodesicDistance (and NearestSource with --nearest-source).",
     {
@@ -218,7 +222,8 @@ CommandSpec GeodesicCommand()
 
 int CmdGeodesic(const Args& args)
 {
-  Options opt(args, GeodesicCommand().Options);
+  const CommandSpec command = GeodesicCommand();
+  Options opt(args, command.Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
@@ -226,8 +231,7 @@ int CmdGeodesic(const Args& args)
   const std::string out = opt.Get("--output");
   if (opt.Positional.size() != 1 || out.empty() || !opt.Has("--source"))
   {
-    return Fail("usage: meshseg geodesic INPUT --source ID[,ID...] [--method exact|heat|dijkstra] "
-                "[--max-distance D] [--nearest-source] -o OUT.vtp");
+    return meshsegapp::UsageError(command);
   }
   std::vector<long long> ids;
   if (!ParseIdList(opt.Get("--source"), ids))
@@ -287,7 +291,8 @@ CommandSpec CurvatureCommand()
 
 int CmdCurvature(const Args& args)
 {
-  Options opt(args, CurvatureCommand().Options);
+  const CommandSpec command = CurvatureCommand();
+  Options opt(args, command.Options);
   if (!opt.Error.empty())
   {
     return Fail(opt.Error);
@@ -295,7 +300,7 @@ int CmdCurvature(const Args& args)
   const std::string out = opt.Get("--output");
   if (opt.Positional.size() != 1 || out.empty())
   {
-    return Fail("usage: meshseg curvature INPUT [--rings N] [--directions] -o OUT.vtp");
+    return meshsegapp::UsageError(command);
   }
   vtkNew<vtkMeshSegCurvatures> filter;
   std::string error;
