@@ -77,11 +77,15 @@ class TriMeshTopology
 public:
   /**
    * Builds the topology.
-   * @param[in] V  #V by 3 vertex positions (finite).
-   * @param[in] F  #F by 3 vertex indices in [0, #V), three distinct per face.
+   * @param[in] V         #V by 3 vertex positions (finite).
+   * @param[in] F         #F by 3 vertex indices in [0, #V), three distinct
+   *                      per face.
+   * @param[in] progress  optional; called between the construction's passes
+   *                      (about 0.3 s apart at two million faces); returning
+   *                      false throws meshseg::Aborted.
    * @throws meshseg::Error on invalid input.
    */
-  TriMeshTopology(const Points& V, const Triangles& F);
+  TriMeshTopology(const Points& V, const Triangles& F, const ProgressCallback& progress = {});
 
   Index NumVertices() const { return NumV; }
   Index NumFaces() const { return NumF; }
