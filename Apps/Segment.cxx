@@ -57,6 +57,9 @@ const OptionTable& SegmentationOptions()
         "a positive number"),
       Integer("--agd-sources", "M", "sources of the average geodesic distance", 1, 100000,
         "an integer from 1 to 100000", std::to_string(d->GetNumberOfSamples())),
+      Integer("--proxy-faces", "N",
+        "meshes above N faces: average geodesic distance on a coarse copy of about N faces", 0, 1 << 30,
+        "0 (always full resolution) or an integer of at least 8", std::to_string(d->GetProxyFaces())),
       Flag("--agd-all", "average geodesic distance from every vertex (slow; the paper's reading)"),
       Valued("--geodesic", "exact|heat|dijkstra", "geodesic distance method", methods[d->GetGeodesicMethod()]),
       Integer("--threads", "N", "threads", 0, 64, "an integer from 0 (automatic) to 64",
@@ -181,6 +184,7 @@ bool ConfigureSegmentation(const Options& opt, vtkMeshSegPointGuidedSegmentation
   const std::pair<const char*, void (Filter::*)(int)> integers[] = {
     { "--max-seeds", &Filter::SetMaximumNumberOfSeeds },
     { "--agd-sources", &Filter::SetNumberOfSamples },
+    { "--proxy-faces", &Filter::SetProxyFaces },
     { "--threads", &Filter::SetNumberOfThreads },
     { "--sample-seeds", &Filter::SetNumberOfSampleSeeds },
     { "--smooth", &Filter::SetSmoothingIterations },
@@ -319,6 +323,10 @@ std::string StatsJson(vtkPolyData* input, vtkPolyData* result, bool segments, do
   if (vtkDataArray* smoothing = result->GetFieldData()->GetArray("SmoothingIterations"))
   {
     os << ", \"smoothing_iterations\": " << smoothing->GetTuple1(0);
+  }
+  if (vtkDataArray* proxy = result->GetFieldData()->GetArray("ProxyFaces"))
+  {
+    os << ", \"proxy_faces\": " << proxy->GetTuple1(0);
   }
   os << ", \"seconds\": {\"read\": " << readSeconds;
   for (const auto& stage : StageSeconds(result))

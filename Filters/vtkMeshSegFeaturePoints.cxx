@@ -21,6 +21,7 @@ vtkMeshSegFeaturePoints::vtkMeshSegFeaturePoints()
   this->NumberOfSamples = defaults.NumberOfSamples;
   this->NumberOfThreads = defaults.NumberOfThreads;
   this->GeodesicMethod = vtkMeshSegInternal::FromCore(defaults.Method);
+  this->ProxyFaces = defaults.ProxyFaces;
 }
 
 //------------------------------------------------------------------------------
@@ -31,7 +32,7 @@ int vtkMeshSegFeaturePoints::ExecuteMesh(
   const meshseg::Triangles& F = this->PreparedMesh().F;
 
   const meshseg::FeaturePointOptions options = vtkMeshSegInternal::FeaturePointOptionsOf(
-    this->Mode, this->NumberOfSamples, this->GeodesicMethod, this->NumberOfThreads);
+    this->Mode, this->NumberOfSamples, this->GeodesicMethod, this->NumberOfThreads, this->ProxyFaces);
   meshseg::FeaturePointResult result;
   try
   {
@@ -58,6 +59,7 @@ void vtkMeshSegFeaturePoints::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Mode: " << GetFeaturePointModeName(this->Mode) << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
+  os << indent << "ProxyFaces: " << this->ProxyFaces << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "GeodesicMethod: " << GetGeodesicMethodName(this->GeodesicMethod) << "\n";
 }

@@ -84,6 +84,18 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /**
+   * Large meshes: a mesh of more than ProxyFaces faces has the average
+   * geodesic distance computed on a coarse copy of about that many faces and
+   * carried back to every point (Filters/Core/meshseg/CoarseProxy.h); 0
+   * always computes it at full resolution. 0 or at least 8. Meaning and
+   * default: meshseg::FeaturePointOptions::ProxyFaces.
+   */
+  vtkSetClampMacro(ProxyFaces, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ProxyFaces, int);
+  ///@}
+
 protected:
   vtkMeshSegFeaturePoints();
   ~vtkMeshSegFeaturePoints() override = default;
@@ -98,6 +110,7 @@ protected:
   int NumberOfSamples = 0;
   int GeodesicMethod = 0;
   int NumberOfThreads = 0;
+  int ProxyFaces = 0;
 
 private:
   vtkMeshSegFeaturePoints(const vtkMeshSegFeaturePoints&) = delete;

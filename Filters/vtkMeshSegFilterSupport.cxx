@@ -128,13 +128,14 @@ int FromCore(meshseg::ConvexityTest test)
 }
 
 meshseg::FeaturePointOptions FeaturePointOptionsOf(
-  int mode, int numberOfSamples, int geodesicMethod, int numberOfThreads)
+  int mode, int numberOfSamples, int geodesicMethod, int numberOfThreads, int proxyFaces)
 {
   meshseg::FeaturePointOptions o;
   o.Mode = ToCore(static_cast<vtkMeshSegMeshAlgorithm::FeaturePointModes>(mode));
   o.NumberOfSamples = numberOfSamples;
   o.Method = ToCore(static_cast<vtkMeshSegMeshAlgorithm::GeodesicMethods>(geodesicMethod));
   o.NumberOfThreads = numberOfThreads;
+  o.ProxyFaces = proxyFaces;
   return o;
 }
 }

@@ -62,7 +62,7 @@ int FromCore(meshseg::ConvexityTest test);
 
 /// The feature-point options from the filter properties of that name.
 meshseg::FeaturePointOptions FeaturePointOptionsOf(
-  int mode, int numberOfSamples, int geodesicMethod, int numberOfThreads);
+  int mode, int numberOfSamples, int geodesicMethod, int numberOfThreads, int proxyFaces);
 
 /// Filters with NumberOfRings and FitLinearTerms.
 template <class Filter>

@@ -86,6 +86,11 @@ void AddFeaturePointArrays(vtkPolyData* output, const meshseg::FeaturePointResul
   std::copy(result.FeaturePoint.begin(), result.FeaturePoint.end(), feature->GetPointer(0));
   output->GetPointData()->AddArray(feature);
   output->GetPointData()->SetActiveScalars("NormalizedAverageGeodesicDistance");
+  // The faces of the coarse proxy A was computed on (0: full resolution).
+  vtkNew<vtkIntArray> proxy;
+  proxy->SetName("ProxyFaces");
+  proxy->InsertNextValue(result.ProxyFaces);
+  output->GetFieldData()->AddArray(proxy);
 }
 
 void AddSeedArrays(vtkPolyData* output, vtkPolyData* seedsOutput, const meshseg::SeedResult& seeds)

@@ -54,6 +54,7 @@ vtkMeshSegPointGuidedSegmentation::vtkMeshSegPointGuidedSegmentation()
   vtkMeshSegInternal::SetCurvatureOptions(this, defaults.Curvature);
   this->FeaturePointMode = vtkMeshSegInternal::FromCore(defaults.FeaturePoints.Mode);
   this->NumberOfSamples = defaults.FeaturePoints.NumberOfSamples;
+  this->ProxyFaces = defaults.FeaturePoints.ProxyFaces;
   this->NumberOfThreads = defaults.FeaturePoints.NumberOfThreads;
   this->GeodesicMethod = vtkMeshSegInternal::FromCore(defaults.FeaturePoints.Method);
   vtkMeshSegInternal::SetSeedOptions(this, defaults.Seeds);
@@ -198,7 +199,8 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
   meshseg::PipelineOptions options;
   options.Curvature = vtkMeshSegInternal::CurvatureOptionsOf(this);
   options.FeaturePoints = vtkMeshSegInternal::FeaturePointOptionsOf(
-    this->FeaturePointMode, this->NumberOfSamples, this->GeodesicMethod, this->NumberOfThreads);
+    this->FeaturePointMode, this->NumberOfSamples, this->GeodesicMethod, this->NumberOfThreads,
+    this->ProxyFaces);
   options.Seeds = vtkMeshSegInternal::SeedOptionsOf(this);
   options.Segmentation = vtkMeshSegInternal::SegmentationOptionsOf(this);
   options.SmoothingIterations = this->SmoothingIterations;
@@ -318,6 +320,7 @@ void vtkMeshSegPointGuidedSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GenerateSegmentBlocks: " << (this->GenerateSegmentBlocks ? "On" : "Off") << "\n";
   os << indent << "FeaturePointMode: " << GetFeaturePointModeName(this->FeaturePointMode) << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
+  os << indent << "ProxyFaces: " << this->ProxyFaces << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "GeodesicMethod: " << GetGeodesicMethodName(this->GeodesicMethod) << "\n";
   vtkMeshSegInternal::PrintSeedOptions(this, os, indent);

@@ -96,6 +96,9 @@ public:
   void SetGeodesicMethodToExact() { this->SetGeodesicMethod(EXACT); }
   void SetGeodesicMethodToHeat() { this->SetGeodesicMethod(HEAT); }
   void SetGeodesicMethodToDijkstra() { this->SetGeodesicMethod(DIJKSTRA); }
+  /// Coarse proxy for large meshes (see vtkMeshSegFeaturePoints::ProxyFaces).
+  vtkSetClampMacro(ProxyFaces, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ProxyFaces, int);
   ///@}
 
   ///@{
@@ -252,6 +255,7 @@ protected:
   bool GenerateSegmentBlocks = false;
   int FeaturePointMode = 0;
   int NumberOfSamples = 0;
+  int ProxyFaces = 0;
   int NumberOfThreads = 0;
   int GeodesicMethod = 0;
   int MaximumNumberOfSeeds = 0;

@@ -34,6 +34,7 @@ vtkMeshSegSeedSelection::vtkMeshSegSeedSelection()
   const meshseg::FeaturePointOptions features;
   this->FeaturePointMode = vtkMeshSegInternal::FromCore(features.Mode);
   this->NumberOfSamples = features.NumberOfSamples;
+  this->ProxyFaces = features.ProxyFaces;
   this->GeodesicMethod = vtkMeshSegInternal::FromCore(features.Method);
 }
 
@@ -118,7 +119,7 @@ int vtkMeshSegSeedSelection::ExecuteMesh(
       {
         const meshseg::FeaturePointOptions fo = vtkMeshSegInternal::FeaturePointOptionsOf(
           this->FeaturePointMode, this->NumberOfSamples, this->GeodesicMethod,
-          meshseg::FeaturePointOptions().NumberOfThreads);
+          meshseg::FeaturePointOptions().NumberOfThreads, this->ProxyFaces);
         meshseg::FeaturePointResult fp =
           meshseg::ComputeFeaturePoints(V, F, fo, vtkMeshSegInternal::MakeProgress(this, 0.0, 0.8));
         agd = std::move(fp.AverageGeodesicDistance);
@@ -167,6 +168,7 @@ void vtkMeshSegSeedSelection::PrintSelf(ostream& os, vtkIndent indent)
   vtkMeshSegInternal::PrintSeedOptions(this, os, indent);
   os << indent << "FeaturePointMode: " << GetFeaturePointModeName(this->FeaturePointMode) << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
+  os << indent << "ProxyFaces: " << this->ProxyFaces << "\n";
   os << indent << "GeodesicMethod: " << GetGeodesicMethodName(this->GeodesicMethod) << "\n";
   os << indent << "SeedIds:";
   for (vtkIdType id : this->SeedIds)

@@ -136,6 +136,9 @@ public:
   void SetGeodesicMethodToExact() { this->SetGeodesicMethod(EXACT); }
   void SetGeodesicMethodToHeat() { this->SetGeodesicMethod(HEAT); }
   void SetGeodesicMethodToDijkstra() { this->SetGeodesicMethod(DIJKSTRA); }
+  /// Coarse proxy for large meshes (see vtkMeshSegFeaturePoints::ProxyFaces).
+  vtkSetClampMacro(ProxyFaces, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ProxyFaces, int);
   ///@}
 
   ///@{
@@ -175,6 +178,7 @@ protected:
   double SmallComponentAreaFraction = 0.0;
   int FeaturePointMode = 0;
   int NumberOfSamples = 0;
+  int ProxyFaces = 0;
   int GeodesicMethod = 0;
   std::vector<vtkIdType> SeedIds;
 

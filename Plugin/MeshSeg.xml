@@ -244,6 +244,12 @@
         </Hints>
         <Documentation>Number of farthest-point samples in Sampled mode.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ProxyFaces" label="Proxy Faces"
+                         command="SetProxyFaces" number_of_elements="1" default_values="100000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000000" />
+        <Documentation>Large meshes: a mesh of more than this many faces has the average geodesic distance computed on a coarse copy of about this many faces and carried back to every point (minutes and gigabytes become seconds at millions of faces). 0: always at full resolution; otherwise at least 8.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GeodesicMethod" label="Geodesic Method"
                          command="SetGeodesicMethod" number_of_elements="1" default_values="1"
                          panel_visibility="advanced">
@@ -263,6 +269,7 @@
       <PropertyGroup label="Distance Function">
         <Property name="Mode" />
         <Property name="NumberOfSamples" />
+        <Property name="ProxyFaces" />
         <Property name="GeodesicMethod" />
         <Property name="NumberOfThreads" />
       </PropertyGroup>
@@ -361,6 +368,12 @@
         <IntRangeDomain name="range" min="1" max="100000" />
         <Documentation>Used only when the input lacks the Feature Points arrays.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ProxyFaces" label="Proxy Faces"
+                         command="SetProxyFaces" number_of_elements="1" default_values="100000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000000" />
+        <Documentation>Large meshes: a mesh of more than this many faces has the average geodesic distance computed on a coarse copy of about this many faces and carried back to every point (minutes and gigabytes become seconds at millions of faces). 0: always at full resolution; otherwise at least 8.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GeodesicMethod" label="Geodesic Method"
                          command="SetGeodesicMethod" number_of_elements="1" default_values="1"
                          panel_visibility="advanced">
@@ -385,6 +398,7 @@
       <PropertyGroup label="Distance Function">
         <Property name="FeaturePointMode" />
         <Property name="NumberOfSamples" />
+        <Property name="ProxyFaces" />
         <Property name="GeodesicMethod" />
       </PropertyGroup>
       <Hints>
@@ -634,6 +648,12 @@
         <IntRangeDomain name="range" min="1" max="100000" />
         <Documentation>Farthest-point samples of the average geodesic distance.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ProxyFaces" label="Proxy Faces"
+                         command="SetProxyFaces" number_of_elements="1" default_values="100000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000000" />
+        <Documentation>Large meshes: a mesh of more than this many faces has the average geodesic distance computed on a coarse copy of about this many faces and carried back to every point (minutes and gigabytes become seconds at millions of faces). 0: always at full resolution; otherwise at least 8.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GeodesicMethod" label="Geodesic Method"
                          command="SetGeodesicMethod" number_of_elements="1" default_values="1"
                          panel_visibility="advanced">
@@ -757,6 +777,7 @@
       <PropertyGroup label="Feature Points and Curvature">
         <Property name="FeaturePointMode" />
         <Property name="NumberOfSamples" />
+        <Property name="ProxyFaces" />
         <Property name="GeodesicMethod" />
         <Property name="NumberOfThreads" />
         <Property name="NumberOfRings" />

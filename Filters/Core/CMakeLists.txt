@@ -9,6 +9,7 @@ endif ()
 set(meshseg_core_sources
   BoundaryRefinement.cxx
   Clean.cxx
+  CoarseProxy.cxx
   ConnectedSegments.cxx
   Curvature.cxx
   DijkstraGeodesic.cxx
@@ -22,6 +23,7 @@ set(meshseg_core_sources
   LongEdgeRefinement.cxx
   MaxFlow.cxx
   Pipeline.cxx
+  ProxyFeaturePoints.cxx
   RegionGraph.cxx
   SampleSeeds.cxx
   SegmentHierarchy.cxx

@@ -93,6 +93,11 @@ void ValidateOptions(const FeaturePointOptions& o)
     throw Error("ComputeFeaturePoints: NumberOfSamples must be >= 1 (got " +
       std::to_string(o.NumberOfSamples) + ")");
   }
+  if (o.ProxyFaces < 0 || (o.ProxyFaces > 0 && o.ProxyFaces < 8))
+  {
+    throw Error("ComputeFeaturePoints: ProxyFaces must be 0 (off) or >= 8 (got " +
+      std::to_string(o.ProxyFaces) + ")");
+  }
   if (o.Method != GeodesicMethod::Exact && o.Method != GeodesicMethod::Heat &&
     o.Method != GeodesicMethod::Dijkstra)
   {
@@ -385,11 +390,98 @@ void AverageSampled(GeodesicSolver& solver, const Points& V, const ComponentList
 
 } // namespace
 
+bool UsesCoarseProxy(Index numFaces, const FeaturePointOptions& options)
+{
+  return options.ProxyFaces > 0 && numFaces > options.ProxyFaces;
+}
+
+std::vector<double> NormalizedPerComponent(const TriMeshTopology& topo, const std::vector<double>& A)
+{
+  const Index nv = topo.NumVertices();
+  const std::vector<Index>& comp = topo.VertexComponents();
+  std::vector<double> lo(topo.NumComponents(), kInf), hi(topo.NumComponents(), -kInf);
+  for (Index v = 0; v < nv; ++v)
+  {
+    if (!topo.IsIsolated(v))
+    {
+      lo[comp[v]] = std::min(lo[comp[v]], A[v]);
+      hi[comp[v]] = std::max(hi[comp[v]], A[v]);
+    }
+  }
+  std::vector<double> normalized(static_cast<std::size_t>(nv), 0.0);
+  for (Index v = 0; v < nv; ++v)
+  {
+    const Index c = comp[v];
+    if (!topo.IsIsolated(v) && hi[c] > lo[c])
+    {
+      normalized[v] = (A[v] - lo[c]) / (hi[c] - lo[c]);
+    }
+  }
+  return normalized;
+}
+
+std::vector<unsigned char> StrictLocalMaxima(const TriMeshTopology& topo, const std::vector<double>& A)
+{
+  const Index nv = topo.NumVertices();
+  std::vector<unsigned char> maxima(static_cast<std::size_t>(nv), 0);
+  std::vector<char> visited(static_cast<std::size_t>(nv), 0);
+  std::vector<Index> plateau;
+  for (Index v = 0; v < nv; ++v)
+  {
+    if (topo.IsIsolated(v) || visited[v])
+    {
+      continue;
+    }
+    bool isMax = true;
+    bool tie = false;
+    for (Index u : topo.OneRing(v))
+    {
+      if (A[u] > A[v])
+      {
+        isMax = false;
+        break;
+      }
+      tie = tie || A[u] == A[v];
+    }
+    if (!isMax || !tie)
+    {
+      maxima[v] = isMax ? 1 : 0;
+      continue;
+    }
+    // Flood the plateau of A[v] from v (its smallest id, as v is the first
+    // of its vertices met); it is a maximum if no neighbour is larger.
+    plateau.assign(1, v);
+    visited[v] = 1;
+    for (std::size_t i = 0; i < plateau.size(); ++i)
+    {
+      for (Index u : topo.OneRing(plateau[i]))
+      {
+        if (A[u] > A[v])
+        {
+          isMax = false;
+        }
+        else if (A[u] == A[v] && !visited[u])
+        {
+          visited[u] = 1;
+          plateau.push_back(u);
+        }
+      }
+    }
+    maxima[v] = isMax ? 1 : 0;
+  }
+  return maxima;
+}
+
 FeaturePointResult ComputeFeaturePoints(const Points& V, const Triangles& F,
   const FeaturePointOptions& options, const ProgressCallback& progress)
 {
   ValidateOptions(options);
   ReportProgress(progress, 0.0);
+  if (UsesCoarseProxy(static_cast<Index>(F.rows()), options))
+  {
+    const TriMeshTopology topo(V, F);
+    return ComputeFeaturePointsOnProxy(topo, V, options, progress);
+  }
   GeodesicSolver solver(V, F, options.Method, options.NumberOfThreads);
   // Solver setup is counted as the first 5% (Heat factorisation).
   ProgressCallback rest;
@@ -430,74 +522,9 @@ FeaturePointResult ComputeFeaturePoints(GeodesicSolver& solver, const Points& V,
     AverageSampled(solver, V, cl, options.NumberOfSamples, out, progress);
   }
 
-  // Normalisation per component and strict local maxima (eq. 2).
+  out.NormalizedAverageGeodesicDistance = NormalizedPerComponent(topo, out.AverageGeodesicDistance);
   const std::vector<double>& A = out.AverageGeodesicDistance;
-  for (Index c = 0; c < cl.NumComponents; ++c)
-  {
-    if (!cl.HasFaces[c])
-    {
-      continue;
-    }
-    double lo = kInf, hi = -kInf;
-    for (const Index* q = cl.Begin(c); q != cl.Begin(c) + cl.Size(c); ++q)
-    {
-      lo = std::min(lo, A[*q]);
-      hi = std::max(hi, A[*q]);
-    }
-    if (hi > lo)
-    {
-      for (const Index* q = cl.Begin(c); q != cl.Begin(c) + cl.Size(c); ++q)
-      {
-        out.NormalizedAverageGeodesicDistance[*q] = (A[*q] - lo) / (hi - lo);
-      }
-    }
-  }
-  // Strict local maxima (eq. 2); exact ties as plateaus (see FeaturePoints.h).
-  std::vector<char> visited(static_cast<std::size_t>(nv), 0);
-  std::vector<Index> plateau;
-  for (Index v = 0; v < nv; ++v)
-  {
-    if (topo.IsIsolated(v) || visited[v])
-    {
-      continue;
-    }
-    bool isMax = true;
-    bool tie = false;
-    for (Index u : topo.OneRing(v))
-    {
-      if (A[u] > A[v])
-      {
-        isMax = false;
-        break;
-      }
-      tie = tie || A[u] == A[v];
-    }
-    if (!isMax || !tie)
-    {
-      out.FeaturePoint[v] = isMax ? 1 : 0;
-      continue;
-    }
-    // Flood the plateau of A[v] from v (its smallest id, as v is the first
-    // of its vertices met); it is a maximum if no neighbour is larger.
-    plateau.assign(1, v);
-    visited[v] = 1;
-    for (std::size_t i = 0; i < plateau.size(); ++i)
-    {
-      for (Index u : topo.OneRing(plateau[i]))
-      {
-        if (A[u] > A[v])
-        {
-          isMax = false;
-        }
-        else if (A[u] == A[v] && !visited[u])
-        {
-          visited[u] = 1;
-          plateau.push_back(u);
-        }
-      }
-    }
-    out.FeaturePoint[v] = isMax ? 1 : 0;
-  }
+  out.FeaturePoint = StrictLocalMaxima(topo, A);
   ReportProgress(progress, 1.0);
   return out;
 }

@@ -5,6 +5,7 @@
 #include "meshseg/Smoothing.h"
 
 #include <chrono>
+#include <iterator>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -19,6 +20,12 @@ namespace
 double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b)
 {
   return std::chrono::duration<double>(b - a).count();
+}
+
+/// Where stage i's progress range starts (kPipelineStages), 1 past the last.
+double StageStart(std::size_t i)
+{
+  return i < std::size(kPipelineStages) ? kPipelineStages[i].ProgressStart : 1.0;
 }
 
 /// Maps a stage's [0, 1] progress onto [lo, hi] of the whole run.
@@ -75,32 +82,43 @@ PipelineResult RunPipeline(
   // The geometry every stage measures: the input's, or its smoothing
   // (Smoothing.h) on a noisy mesh; the faces, and so the labels, are the
   // input's either way.
-  std::optional<TriMeshTopology> input(std::in_place, V, F);
+  // The first stage's range: the topology 0-40%, the noise estimate, the
+  // smoothing 40-80%, the smoothed mesh's topology 80-100%.
+  const double s0 = StageStart(0), s1 = StageStart(1), span = s1 - s0;
+  std::optional<TriMeshTopology> input(std::in_place, V, F, SubRange(progress, s0, s0 + 0.4 * span));
   const int iterations = SmoothingIterationsFor(*input, V, options);
   std::optional<TriMeshTopology> measured;
   if (iterations > 0)
   {
-    r.SmoothedPoints = TaubinSmooth(*input, V, iterations, SubRange(progress, 0.0, 0.05));
+    r.SmoothedPoints = TaubinSmooth(*input, V, iterations, SubRange(progress, s0 + 0.4 * span, s0 + 0.8 * span));
     input.reset();
-    measured.emplace(r.SmoothedPoints, F);
+    measured.emplace(r.SmoothedPoints, F, SubRange(progress, s0 + 0.8 * span, s1));
   }
   r.SmoothingIterations = iterations;
   const Points& G = iterations > 0 ? r.SmoothedPoints : V;
   const TriMeshTopology& topo = iterations > 0 ? *measured : *input;
   const auto t1 = Clock::now();
-  ReportProgress(progress, 0.05);
-  r.Curvature = ComputeCurvatures(topo, G, options.Curvature, SubRange(progress, 0.05, 0.15));
+  ReportProgress(progress, StageStart(1));
+  r.Curvature = ComputeCurvatures(topo, G, options.Curvature, SubRange(progress, StageStart(1), StageStart(2)));
   const auto t2 = Clock::now();
   auto t3 = t2;
   std::vector<Index> seeds;
   if (options.UserSeeds.empty())
   {
-    GeodesicSolver solver(topo, G, F, options.FeaturePoints.Method, options.FeaturePoints.NumberOfThreads);
-    r.FeaturePoints =
-      ComputeFeaturePoints(solver, G, options.FeaturePoints, SubRange(progress, 0.15, 0.75));
+    if (UsesCoarseProxy(topo.NumFaces(), options.FeaturePoints))
+    {
+      r.FeaturePoints =
+        ComputeFeaturePointsOnProxy(topo, G, options.FeaturePoints, SubRange(progress, StageStart(2), StageStart(3)));
+    }
+    else
+    {
+      GeodesicSolver solver(topo, G, F, options.FeaturePoints.Method, options.FeaturePoints.NumberOfThreads);
+      r.FeaturePoints =
+        ComputeFeaturePoints(solver, G, options.FeaturePoints, SubRange(progress, StageStart(2), StageStart(3)));
+    }
     t3 = Clock::now();
     r.Seeds = SelectSeeds(topo, G, r.FeaturePoints.AverageGeodesicDistance,
-      r.FeaturePoints.FeaturePoint, options.Seeds, SubRange(progress, 0.75, 0.8),
+      r.FeaturePoints.FeaturePoint, options.Seeds, SubRange(progress, StageStart(3), StageStart(4)),
       &r.Curvature.MinCurvature);
     seeds = r.Seeds.Seeds;
     // SegmentMesh needs at least one seed. When the selection returns none
@@ -123,7 +141,7 @@ PipelineResult RunPipeline(
   }
   const auto t4 = Clock::now();
   r.Segmentation =
-    SegmentMesh(topo, G, r.Curvature, seeds, options.Segmentation, SubRange(progress, 0.8, 1.0));
+    SegmentMesh(topo, G, r.Curvature, seeds, options.Segmentation, SubRange(progress, StageStart(4), StageStart(5)));
   const auto t5 = Clock::now();
   r.SecondsTopology = Seconds(t0, t1);
   r.SecondsCurvature = Seconds(t1, t2);

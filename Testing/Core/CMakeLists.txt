@@ -5,6 +5,7 @@ include(GoogleTest)
 set(meshseg_core_tests
   TestBoundaryRefinement
   TestClean
+  TestCoarseProxy
   TestCurvature
   TestFeaturePoints
   TestGeodesic

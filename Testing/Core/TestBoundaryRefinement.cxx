@@ -66,40 +66,6 @@ double FarthestBoundaryVertex(const TriMeshTopology& topo, const Elbow& elbow, c
   return farthest;
 }
 
-/// Number of face-connected pieces of each label.
-std::vector<int> PiecesPerLabel(const TriMeshTopology& topo, const std::vector<Index>& flab, Index labels)
-{
-  std::vector<int> pieces(static_cast<size_t>(labels), 0);
-  std::vector<char> seen(flab.size(), 0);
-  for (Index f0 = 0; f0 < static_cast<Index>(flab.size()); ++f0)
-  {
-    if (seen[f0])
-    {
-      continue;
-    }
-    ++pieces[flab[f0]];
-    std::vector<Index> stack{ f0 };
-    seen[f0] = 1;
-    while (!stack.empty())
-    {
-      const Index f = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k)
-      {
-        for (Index g : topo.EdgeFaces(topo.FaceEdge(f, k)))
-        {
-          if (!seen[g] && flab[g] == flab[f])
-          {
-            seen[g] = 1;
-            stack.push_back(g);
-          }
-        }
-      }
-    }
-  }
-  return pieces;
-}
-
 } // namespace
 
 // A ladder of two rails (0-1-2 and 3-4-5) with a rung 1-4; source 0 and 3

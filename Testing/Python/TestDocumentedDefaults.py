@@ -58,7 +58,8 @@ def check_row(cls_name, obj, prop, default, limits):
             ok = same(lo(), m.group(1)) and same(hi(), m.group(2))
         else:
             m = re.fullmatch(r"≥ (-?[\d.e+]+)", limits)
-            ok = bool(m) and same(lo(), m.group(1)) and hi() > 1e100
+            # No upper bound: VTK_DOUBLE_MAX, or VTK_INT_MAX for an integer.
+            ok = bool(m) and same(lo(), m.group(1)) and (hi() > 1e100 or hi() == 2**31 - 1)
         if not ok:
             failures.append("%s.%s: documented range %s, C++ %r to %r" % (cls_name, prop, limits, lo(), hi()))
         checked += 1

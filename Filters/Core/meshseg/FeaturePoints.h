@@ -77,6 +77,7 @@
 #define meshseg_FeaturePoints_h
 
 #include "meshseg/Geodesic.h"
+#include "meshseg/Topology.h"
 #include "meshseg/Types.h"
 
 #include <vector>
@@ -122,6 +123,14 @@ struct FeaturePointOptions
   /// (see GeodesicSolver): 0 = automatic, 1 = none. The result does not
   /// depend on it. Ignored by the overload with a prebuilt solver.
   int NumberOfThreads = 0;
+  /// Beyond the paper, for large meshes (CoarseProxy.h): a mesh of more than
+  /// ProxyFaces faces has A computed on a coarse proxy of about ProxyFaces
+  /// faces whose vertices are mesh vertices, then carried back to every
+  /// vertex; the candidates are the proxy's local maxima (eq. 2 on the
+  /// proxy), at the mesh vertices the proxy vertices are. 0: always at full
+  /// resolution. Default 100000 (see ComputeFeaturePointsOnProxy for the
+  /// measurements); ignored by the overload with a prebuilt solver.
+  Index ProxyFaces = 100000;
 };
 
 /// Output of ComputeFeaturePoints (all per-vertex arrays have #V entries).
@@ -139,6 +148,9 @@ struct FeaturePointResult
   /// (components interleaved in lock step) in Sampled mode; every vertex that
   /// belongs to a face in All mode.
   std::vector<Index> SampleVertices;
+  /// The number of faces of the proxy A was computed on (0: at full
+  /// resolution).
+  Index ProxyFaces = 0;
 };
 
 /**
@@ -169,6 +181,36 @@ FeaturePointResult ComputeFeaturePoints(const Points& V, const Triangles& F,
  */
 FeaturePointResult ComputeFeaturePoints(GeodesicSolver& solver, const Points& V,
   const FeaturePointOptions& options = {}, const ProgressCallback& progress = {});
+
+/// Whether ComputeFeaturePoints(V, F, options) computes A on a coarse proxy
+/// for a mesh of `numFaces` faces (FeaturePointOptions::ProxyFaces).
+bool UsesCoarseProxy(Index numFaces, const FeaturePointOptions& options);
+
+/**
+ * A and the candidates of a large mesh from a coarse proxy of about
+ * options.ProxyFaces faces (CoarseProxy.h): ComputeFeaturePoints on the
+ * proxy, A carried to every vertex by TransferToMesh, normalised per
+ * component of the mesh; FeaturePoint marks the mesh vertices of the proxy's
+ * candidates, SampleVertices are the mesh vertices of the proxy's samples.
+ * The candidates are therefore local maxima at the proxy's scale, not
+ * necessarily strict maxima of the transferred A among mesh neighbours.
+ * @param[in] topo      topology of the mesh.
+ * @param[in] V         #V by 3 vertex positions (finite).
+ * @param[in] options   see FeaturePointOptions (ProxyFaces >= 8).
+ * @param[in] progress  optional; returning false throws meshseg::Aborted.
+ * @throws meshseg::Error on invalid options.
+ */
+FeaturePointResult ComputeFeaturePointsOnProxy(const TriMeshTopology& topo, const Points& V,
+  const FeaturePointOptions& options, const ProgressCallback& progress = {});
+
+/// 1 for the strict local maxima of A among one-ring neighbours (eq. 2),
+/// exact ties as plateaus (see FeaturePoints.h), else 0; 0 for isolated
+/// vertices.
+std::vector<unsigned char> StrictLocalMaxima(const TriMeshTopology& topo, const std::vector<double>& A);
+
+/// (A - min) / (max - min) over the vertices with faces of each component of
+/// `topo` (0 where max == min and for isolated vertices).
+std::vector<double> NormalizedPerComponent(const TriMeshTopology& topo, const std::vector<double>& A);
 
 } // namespace meshseg
 

@@ -67,6 +67,18 @@ struct PipelineOptions
   double NoiseSmoothingScale = 3000.0;
 };
 
+/// A stage of RunPipeline and where its share of the progress range starts
+/// (it ends where the next one starts, the last at 1).
+struct PipelineStage
+{
+  const char* Name;
+  double ProgressStart;
+};
+
+/// The stages in order, with the names the filters' StageSeconds use.
+inline constexpr PipelineStage kPipelineStages[] = { { "topology", 0.0 }, { "curvature", 0.05 },
+  { "feature points", 0.15 }, { "seeds", 0.75 }, { "segmentation", 0.8 } };
+
 /// Results of every stage plus wall-clock seconds per stage.
 struct PipelineResult
 {
@@ -99,9 +111,9 @@ int SmoothingIterationsFor(const TriMeshTopology& topo, const Points& V, const P
  * @param[in] F         #F by 3 triangles (indices in [0, #V), three distinct).
  * @param[in] options   options of every stage.
  * @param[in] progress  optional; fractions over the whole run (stage weights:
- *                      topology 0-5%, curvature 5-15%, feature points
- *                      15-75%, seeds 75-80%, segmentation 80-100%); returning
- *                      false throws meshseg::Aborted.
+ *                      kPipelineStages: topology 0-5%, curvature 5-15%,
+ *                      feature points 15-75%, seeds 75-80%, segmentation
+ *                      80-100%); returning false throws meshseg::Aborted.
  * @return the results of every stage.
  * @throws meshseg::Error on invalid input or options (from the stage that
  *         detects it; a given seed out of range); meshseg::Aborted when the
