@@ -11,6 +11,7 @@ add_executable(meshseg
   Segment.cxx
   Split.cxx
   Batch.cxx
+  StageMeter.cxx
   TerminalProgress.cxx
   Display.cxx)
 find_package(X11 REQUIRED) # Display.cxx: is there a display to render with?

@@ -7,6 +7,7 @@
 #include "CommandLine.h"
 #include "Commands.h"
 #include "MeshIO.h"
+#include "StageMeter.h"
 #include "TerminalProgress.h"
 
 #include "vtkMeshSegPointGuidedSegmentation.h"
@@ -23,6 +24,7 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -309,7 +311,7 @@ bool FaceLabels(vtkPolyData* input, vtkPolyData* result, std::vector<int>& label
 namespace
 {
 std::string StatsJson(vtkPolyData* input, vtkPolyData* result, bool segments, double readSeconds,
-  double writeSeconds, double totalSeconds)
+  double writeSeconds, double totalSeconds, const StageMeter& meter)
 {
   std::ostringstream os;
   os.precision(6);
@@ -337,7 +339,19 @@ std::string StatsJson(vtkPolyData* input, vtkPolyData* result, bool segments, do
     }
     os << ", \"" << stage.first << "\": " << stage.second;
   }
-  os << ", \"write\": " << writeSeconds << ", \"total\": " << totalSeconds << "}}";
+  os << ", \"write\": " << writeSeconds << ", \"total\": " << totalSeconds << "}";
+  // Peak memory per stage (MB), and the longest wait an abort could have.
+  os << ", \"peak_mb" << (meter.PerStage() ? "" : "_so_far") << "\": {";
+  const char* separator = "";
+  for (const auto& [stage, bytes] : meter.PeakBytes())
+  {
+    std::string key = stage;
+    std::replace(key.begin(), key.end(), ' ', '_');
+    os << separator << "\"" << key << "\": " << static_cast<long long>(bytes / (1 << 20));
+    separator = ", ";
+  }
+  os << "}, \"longest_progress_gap\": {\"seconds\": " << meter.LongestGapSeconds() << ", \"stage\": \""
+     << meter.LongestGapStage() << "\"}}";
   return os.str();
 }
 
@@ -381,6 +395,8 @@ int Run(const Args& args, bool segment)
     filter->SetNumberOfSegments(*k);
   }
   TerminalProgress progress(filter, opt.Has("--quiet"));
+  StageMeter meter(filter);
+  meter.Begin("read");
   auto mesh = ReadMesh(opt.Positional[0], error);
   if (!mesh)
   {
@@ -409,6 +425,7 @@ int Run(const Args& args, bool segment)
     written->GetFieldData()->RemoveArray("NumberOfSegments");
   }
   const auto writeStart = Clock::now();
+  meter.Begin("write");
   if (!out.empty() && !WriteMesh(written, out, error))
   {
     return Fail(error);
@@ -450,9 +467,10 @@ int Run(const Args& args, bool segment)
     }
   }
   const double writeSeconds = Since(writeStart);
+  meter.End();
   if (opt.Has("--stats"))
   {
-    std::cout << StatsJson(mesh, result, segment, readSeconds, writeSeconds, Since(start)) << "\n";
+    std::cout << StatsJson(mesh, result, segment, readSeconds, writeSeconds, Since(start), meter) << "\n";
   }
   return 0;
 }

@@ -13,6 +13,7 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkVersion.h"
 
 #include <string>
 #include <vector>
@@ -74,6 +75,20 @@ int vtkMeshSegMeshAlgorithm::RequestData(
     vtkErrorMacro("Cannot " << this->GetActionDescription() << ": " << error);
     return 0;
   }
+  // Preparing a mesh of millions of faces takes a second or more: an abort
+  // is honoured between its passes too (an aborted run has empty outputs).
+  auto aborted = [this]() {
+    this->UpdateProgress(0.0);
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+    return this->CheckAbort();
+#else
+    return this->GetAbortExecute() != 0;
+#endif
+  };
+  if (aborted())
+  {
+    return 1;
+  }
   meshseg::CleanOptions options;
   options.MergeDuplicatePoints = this->MergeDuplicatePoints;
   options.RemoveDegenerateFaces = this->RemoveDegenerateFaces;
@@ -86,6 +101,10 @@ int vtkMeshSegMeshAlgorithm::RequestData(
   {
     vtkErrorMacro("Cannot " << this->GetActionDescription() << ": " << e.what());
     return 0;
+  }
+  if (aborted())
+  {
+    return 1;
   }
   if (clean.F.rows() == 0)
   {

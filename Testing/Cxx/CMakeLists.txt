@@ -10,6 +10,7 @@ vtk_add_test_cxx(MeshSegFiltersCxxTests tests
   TestSegmentColors.cxx,NO_VALID
   TestRealLikeMeshes.cxx,NO_VALID
   TestSplitSegments.cxx,NO_VALID
+  TestLargeMeshAbort.cxx,NO_VALID
   TestOFFReaderRender.cxx
   TestCurvaturesRender.cxx
   TestGeodesicDistanceRender.cxx
@@ -18,6 +19,10 @@ vtk_add_test_cxx(MeshSegFiltersCxxTests tests
   )
 vtk_test_cxx_executable(MeshSegFiltersCxxTests tests
   RENDERING_FACTORY)
+# TestLargeMeshAbort reads the pipeline's stage table (meshseg/Pipeline.h, a
+# header of the core; nothing of the core is linked for it).
+target_link_libraries(MeshSegFiltersCxxTests PRIVATE Eigen3::Eigen)
+target_include_directories(MeshSegFiltersCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 # TestDistributedMesh calls a private class of the module
 # (vtkMeshSegDistributedMesh.h, found through the module's include path).
 # The bundled meshes and scratch files are passed by path.
