@@ -60,7 +60,7 @@ const OptionTable& SegmentationOptions()
       Integer("--agd-sources", "M", "sources of the average geodesic distance", 1, 100000,
         "an integer from 1 to 100000", std::to_string(d->GetNumberOfSamples())),
       Integer("--proxy-faces", "N",
-        "meshes above N faces: average geodesic distance on a coarse copy of about N faces", 0, 1 << 30,
+        "meshes above 2N faces: average geodesic distance on a coarse copy of about N faces", 0, 1 << 30,
         "0 (always full resolution) or an integer of at least 8", std::to_string(d->GetProxyFaces())),
       Flag("--agd-all", "average geodesic distance from every vertex (slow; the paper's reading)"),
       Valued("--geodesic", "exact|heat|dijkstra", "geodesic distance method", methods[d->GetGeodesicMethod()]),
@@ -341,7 +341,7 @@ std::string StatsJson(vtkPolyData* input, vtkPolyData* result, bool segments, do
   }
   os << ", \"write\": " << writeSeconds << ", \"total\": " << totalSeconds << "}";
   // Peak memory per stage (MB), and the longest wait an abort could have.
-  os << ", \"peak_mb" << (meter.PerStage() ? "" : "_so_far") << "\": {";
+  os << ", \"peak_mb\": {";
   const char* separator = "";
   for (const auto& [stage, bytes] : meter.PeakBytes())
   {

@@ -16,31 +16,25 @@ namespace meshsegapp
 
 namespace
 {
-/// The peak resident size in bytes (VmHWM of /proc/self/status), 0 if unknown.
-double PeakResidentBytes()
+/// The peak and current resident sizes in bytes (VmHWM, VmRSS of
+/// /proc/self/status); 0 where unknown.
+std::pair<double, double> ResidentBytes()
 {
   std::ifstream status("/proc/self/status");
   std::string line;
+  double peak = 0.0, now = 0.0;
   while (std::getline(status, line))
   {
-    if (line.compare(0, 6, "VmHWM:") == 0)
+    const bool isPeak = line.compare(0, 6, "VmHWM:") == 0;
+    if (isPeak || line.compare(0, 6, "VmRSS:") == 0)
     {
       std::istringstream in(line.substr(6));
       double kb = 0.0;
       in >> kb;
-      return kb * 1024.0;
+      (isPeak ? peak : now) = kb * 1024.0;
     }
   }
-  return 0.0;
-}
-
-/// Resets VmHWM to the current resident size ("5", Linux 4.0 and later).
-bool ResetPeak()
-{
-  std::ofstream clear("/proc/self/clear_refs");
-  clear << "5";
-  clear.flush();
-  return static_cast<bool>(clear);
+  return { peak, now };
 }
 
 /// The pipeline stage a progress fraction of the filter is in.
@@ -60,9 +54,8 @@ const char* StageAt(double fraction)
 
 StageMeter::StageMeter(vtkAlgorithm* filter)
   : Filter(filter)
-  , CanReset(ResetPeak())
   , LastReport(Clock::now())
-  , LastCharge(Clock::now())
+  , LastSample(Clock::now())
 {
   vtkNew<vtkCallbackCommand> callback;
   callback->SetCallback(&StageMeter::OnEvent);
@@ -82,19 +75,26 @@ StageMeter::~StageMeter()
 
 void StageMeter::Begin(const std::string& stage)
 {
-  this->Charge(stage);
+  this->Sample(stage);
 }
 
 void StageMeter::End()
 {
-  this->Charge(std::string());
+  this->Sample(std::string());
 }
 
-void StageMeter::Charge(const std::string& next)
+void StageMeter::Sample(const std::string& next)
 {
+  const auto [peak, resident] = ResidentBytes();
+  this->StageResident = std::max(this->StageResident, resident);
+  this->LastSample = Clock::now();
+  if (next == this->Current)
+  {
+    return;
+  }
   if (!this->Current.empty())
   {
-    const double peak = PeakResidentBytes();
+    const double stagePeak = peak > this->StageStartPeak ? peak : this->StageResident;
     auto it = this->Peaks.begin();
     while (it != this->Peaks.end() && it->first != this->Current)
     {
@@ -102,19 +102,16 @@ void StageMeter::Charge(const std::string& next)
     }
     if (it == this->Peaks.end())
     {
-      this->Peaks.emplace_back(this->Current, peak);
+      this->Peaks.emplace_back(this->Current, stagePeak);
     }
     else
     {
-      it->second = std::max(it->second, peak);
-    }
-    if (this->CanReset)
-    {
-      ResetPeak();
+      it->second = std::max(it->second, stagePeak);
     }
   }
   this->Current = next;
-  this->LastCharge = Clock::now();
+  this->StageStartPeak = peak;
+  this->StageResident = resident;
 }
 
 void StageMeter::OnEvent(vtkObject*, unsigned long event, void* client, void* data)
@@ -123,7 +120,7 @@ void StageMeter::OnEvent(vtkObject*, unsigned long event, void* client, void* da
   const Clock::time_point now = Clock::now();
   if (event == vtkCommand::StartEvent)
   {
-    self->Charge("prepare");
+    self->Sample("prepare");
     self->LastReport = now;
     return;
   }
@@ -134,13 +131,17 @@ void StageMeter::OnEvent(vtkObject*, unsigned long event, void* client, void* da
     self->LongestGapIn = self->Current;
   }
   self->LastReport = now;
-  const std::string next = event == vtkCommand::EndEvent ? std::string("output")
-                                                         : std::string(StageAt(*static_cast<double*>(data)));
-  // Reading and resetting the peak costs a few microseconds: at most every
-  // 20 ms within a stage, and whenever the stage changes.
-  if (next != self->Current || now - self->LastCharge > std::chrono::milliseconds(20))
+  const double fraction = event == vtkCommand::EndEvent ? 1.0 : *static_cast<double*>(data);
+  std::string next = event == vtkCommand::EndEvent ? std::string("output") : std::string(StageAt(fraction));
+  if (fraction == 0.0 && self->Current == "prepare")
   {
-    self->Charge(next);
+    next = self->Current; // the preparation's own reports are at 0
+  }
+  // Reading /proc costs a few microseconds: at most every 20 ms within a
+  // stage, and whenever the stage changes.
+  if (next != self->Current || now - self->LastSample > std::chrono::milliseconds(20))
+  {
+    self->Sample(next);
   }
 }
 

@@ -20,11 +20,13 @@ namespace meshsegapp
  *
  * Stages: those the tool marks (Begin("read"), Begin("write")) and, while
  * the filter runs, the pipeline's own (meshseg::kPipelineStages, told apart
- * by the filter's progress fraction; the filter's work before its first
- * report is "prepare"). Memory: the kernel's peak resident size (VmHWM) is
- * read and reset (/proc/self/clear_refs) at each report, so the peak between
- * two reports goes to the stage the earlier one was in. Where the peak
- * cannot be reset, the figures are the peak of the whole process so far.
+ * by the filter's progress fraction; its reports at 0, its triangulation
+ * and cleaning, are "prepare"). Memory, from /proc/self/status at the
+ * reports: a stage during which the process's peak resident size (VmHWM)
+ * rose has that new peak, exact; any other stage the largest resident size
+ * (VmRSS) seen at its reports, a lower bound. The kernel's peak is only
+ * read, never reset, so the figure the parent process sees (GNU time's
+ * maximum resident size) is untouched.
  */
 class StageMeter
 {
@@ -45,23 +47,22 @@ public:
   /// and end included), in seconds, and the stage it was spent in.
   double LongestGapSeconds() const { return this->LongestGap; }
   const std::string& LongestGapStage() const { return this->LongestGapIn; }
-  /// Whether the peak could be reset (the figures are per stage).
-  bool PerStage() const { return this->CanReset; }
 
 private:
   using Clock = std::chrono::steady_clock;
   static void OnEvent(vtkObject* caller, unsigned long event, void* client, void* data);
-  /// Charges the peak since the last reset to the current stage, then moves
-  /// to `next`.
-  void Charge(const std::string& next);
+  /// Samples the memory for the current stage; when `next` differs, closes
+  /// the stage (its peak) and starts `next`.
+  void Sample(const std::string& next);
 
   vtkSmartPointer<vtkAlgorithm> Filter;
   unsigned long Tags[3] = { 0, 0, 0 };
   std::vector<std::pair<std::string, double>> Peaks;
   std::string Current;
-  bool CanReset = false;
+  double StageStartPeak = 0.0; ///< VmHWM when the current stage began
+  double StageResident = 0.0;  ///< largest VmRSS seen in it
   Clock::time_point LastReport;
-  Clock::time_point LastCharge;
+  Clock::time_point LastSample;
   double LongestGap = 0.0;
   std::string LongestGapIn;
 };

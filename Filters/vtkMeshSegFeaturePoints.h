@@ -86,8 +86,8 @@ public:
 
   ///@{
   /**
-   * Large meshes: a mesh of more than ProxyFaces faces has the average
-   * geodesic distance computed on a coarse copy of about that many faces and
+   * Large meshes: a mesh of more than twice ProxyFaces faces has the average
+   * geodesic distance computed on a coarse copy of about ProxyFaces faces and
    * carried back to every point (Filters/Core/meshseg/CoarseProxy.h); 0
    * always computes it at full resolution. 0 or at least 8. Meaning and
    * default: meshseg::FeaturePointOptions::ProxyFaces.

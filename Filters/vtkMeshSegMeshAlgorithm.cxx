@@ -95,7 +95,11 @@ int vtkMeshSegMeshAlgorithm::RequestData(
   meshseg::CleanMeshResult clean;
   try
   {
-    clean = meshseg::CleanMesh(V, F, options);
+    clean = meshseg::CleanMesh(V, F, options, [&aborted](double) { return !aborted(); });
+  }
+  catch (const meshseg::Aborted&)
+  {
+    return 1; // empty outputs
   }
   catch (const std::exception& e)
   {

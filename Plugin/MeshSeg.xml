@@ -245,10 +245,10 @@
         <Documentation>Number of farthest-point samples in Sampled mode.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ProxyFaces" label="Proxy Faces"
-                         command="SetProxyFaces" number_of_elements="1" default_values="100000"
+                         command="SetProxyFaces" number_of_elements="1" default_values="50000"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000000" />
-        <Documentation>Large meshes: a mesh of more than this many faces has the average geodesic distance computed on a coarse copy of about this many faces and carried back to every point (minutes and gigabytes become seconds at millions of faces). 0: always at full resolution; otherwise at least 8.</Documentation>
+        <Documentation>Large meshes: a mesh of more than twice this many faces has the average geodesic distance computed on a coarse copy of about this many faces and carried back to every point (minutes and gigabytes become seconds at millions of faces). 0: always at full resolution; otherwise at least 8.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="GeodesicMethod" label="Geodesic Method"
                          command="SetGeodesicMethod" number_of_elements="1" default_values="1"
@@ -369,10 +369,10 @@
         <Documentation>Used only when the input lacks the Feature Points arrays.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ProxyFaces" label="Proxy Faces"
-                         command="SetProxyFaces" number_of_elements="1" default_values="100000"
+                         command="SetProxyFaces" number_of_elements="1" default_values="50000"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000000" />
-        <Documentation>Large meshes: a mesh of more than this many faces has the average geodesic distance computed on a coarse copy of about this many faces and carried back to every point (minutes and gigabytes become seconds at millions of faces). 0: always at full resolution; otherwise at least 8.</Documentation>
+        <Documentation>Large meshes: a mesh of more than twice this many faces has the average geodesic distance computed on a coarse copy of about this many faces and carried back to every point (minutes and gigabytes become seconds at millions of faces). 0: always at full resolution; otherwise at least 8.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="GeodesicMethod" label="Geodesic Method"
                          command="SetGeodesicMethod" number_of_elements="1" default_values="1"
@@ -649,10 +649,10 @@
         <Documentation>Farthest-point samples of the average geodesic distance.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ProxyFaces" label="Proxy Faces"
-                         command="SetProxyFaces" number_of_elements="1" default_values="100000"
+                         command="SetProxyFaces" number_of_elements="1" default_values="50000"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000000" />
-        <Documentation>Large meshes: a mesh of more than this many faces has the average geodesic distance computed on a coarse copy of about this many faces and carried back to every point (minutes and gigabytes become seconds at millions of faces). 0: always at full resolution; otherwise at least 8.</Documentation>
+        <Documentation>Large meshes: a mesh of more than twice this many faces has the average geodesic distance computed on a coarse copy of about this many faces and carried back to every point (minutes and gigabytes become seconds at millions of faces). 0: always at full resolution; otherwise at least 8.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="GeodesicMethod" label="Geodesic Method"
                          command="SetGeodesicMethod" number_of_elements="1" default_values="1"

@@ -368,16 +368,21 @@ void MapStrayFaces(const FaceVertices& faces, const std::vector<Index>& firstFac
 }
 } // namespace
 
-CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOptions& options)
+CleanMeshResult CleanMesh(
+  const Points& V, const Triangles& F, const CleanOptions& options, const ProgressCallback& progress)
 {
+  ReportProgress(progress, 0.0);
   CheckInput(V, F);
   CleanMeshResult r;
   MergePoints(V, options, r);
+  ReportProgress(progress, 0.4);
   const FaceVertices faces = ClassifyFaces(F, options, r);
   const std::vector<Index> repeats = FindRepeatedFaces(faces, options, r);
+  ReportProgress(progress, 0.7);
   const std::vector<Index> firstFace = KeepFaces(faces, r);
   MapRemovedFaces(faces, repeats, firstFace, r);
   MapStrayFaces(faces, firstFace, r);
+  ReportProgress(progress, 1.0);
   return r;
 }
 

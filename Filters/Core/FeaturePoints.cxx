@@ -392,7 +392,7 @@ void AverageSampled(GeodesicSolver& solver, const Points& V, const ComponentList
 
 bool UsesCoarseProxy(Index numFaces, const FeaturePointOptions& options)
 {
-  return options.ProxyFaces > 0 && numFaces > options.ProxyFaces;
+  return options.ProxyFaces > 0 && static_cast<long long>(numFaces) > 2LL * options.ProxyFaces;
 }
 
 std::vector<double> NormalizedPerComponent(const TriMeshTopology& topo, const std::vector<double>& A)

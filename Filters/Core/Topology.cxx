@@ -43,7 +43,7 @@ TriMeshTopology::TriMeshTopology(const Points& V, const Triangles& F, const Prog
   NumV = static_cast<Index>(V.rows());
   NumF = static_cast<Index>(F.rows());
   ReportProgress(progress, 0.1);
-  BuildEdges(V, F);
+  BuildEdges(V, F, progress); // reports up to 0.5
   ReportProgress(progress, 0.5);
   BuildComponents(F);
   ReportProgress(progress, 0.6);
@@ -85,7 +85,7 @@ void TriMeshTopology::Validate(const Points& V, const Triangles& F) const
   }
 }
 
-void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F)
+void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F, const ProgressCallback& progress)
 {
   // Order the 3F sides by (min vertex, max vertex, face*3+k): unique edges in
   // lexicographic order and their faces sorted by id. A counting sort by the
@@ -120,10 +120,12 @@ void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F)
       }
     }
   }
+  ReportProgress(progress, 0.2);
   for (Index v = 0; v < NumV; ++v)
   {
     std::sort(sides.begin() + start[v], sides.begin() + start[v + 1]);
   }
+  ReportProgress(progress, 0.3);
 
   FaceEdges.assign(nh, -1);
   EdgeVerts.clear();
@@ -149,6 +151,7 @@ void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F)
   {
     EFOffsets.push_back(static_cast<Index>(nh));
   }
+  ReportProgress(progress, 0.4);
   const Index ne = static_cast<Index>(EdgeVerts.size());
   NumBoundary = NumNonManifold = 0;
   EdgeLengths.resize(ne);

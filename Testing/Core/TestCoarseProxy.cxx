@@ -248,3 +248,23 @@ TEST(CoarseProxy, MillionFacePipeline)
   EXPECT_EQ(pieces, std::vector<int>(pieces.size(), 1));
   EXPECT_GE(seg.NumberOfSegments, 2);
 }
+
+// The proxy is used above twice ProxyFaces faces, never with 0, and a
+// ProxyFaces of 1 to 7 is refused.
+TEST(CoarseProxy, WhenTheProxyIsUsed)
+{
+  FeaturePointOptions o;
+  o.ProxyFaces = 1000;
+  EXPECT_FALSE(UsesCoarseProxy(2000, o));
+  EXPECT_TRUE(UsesCoarseProxy(2001, o));
+  o.ProxyFaces = 0;
+  EXPECT_FALSE(UsesCoarseProxy(1 << 29, o));
+  o.ProxyFaces = 2000000000; // twice overflows an int
+  EXPECT_FALSE(UsesCoarseProxy(1 << 29, o));
+  EXPECT_EQ(FeaturePointOptions().ProxyFaces, 50000);
+  const Mesh m = Icosphere(1.0, 2);
+  o.ProxyFaces = 7;
+  EXPECT_THROW(ComputeFeaturePoints(m.V, m.F, o), Error);
+  o.ProxyFaces = -1;
+  EXPECT_THROW(ComputeFeaturePoints(m.V, m.F, o), Error);
+}

@@ -102,13 +102,15 @@ struct CleanMeshResult
 };
 
 /**
- * Cleans (V, F).
+ * Cleans (V, F). `progress`, optional, is called between the passes;
+ * returning false throws meshseg::Aborted.
  * @throws meshseg::Error when a point has a NaN or infinite coordinate, a
  * face uses a vertex index outside [0, #V), or (RemoveDegenerateFaces off) a
  * face uses a vertex twice; the message names the first such point or face.
  * Complexity: O(#V + #F) expected (hashing).
  */
-CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOptions& options = {});
+CleanMeshResult CleanMesh(const Points& V, const Triangles& F, const CleanOptions& options = {},
+  const ProgressCallback& progress = {});
 
 } // namespace meshseg
 

@@ -124,13 +124,19 @@ struct FeaturePointOptions
   /// depend on it. Ignored by the overload with a prebuilt solver.
   int NumberOfThreads = 0;
   /// Beyond the paper, for large meshes (CoarseProxy.h): a mesh of more than
-  /// ProxyFaces faces has A computed on a coarse proxy of about ProxyFaces
-  /// faces whose vertices are mesh vertices, then carried back to every
-  /// vertex; the candidates are the proxy's local maxima (eq. 2 on the
-  /// proxy), at the mesh vertices the proxy vertices are. 0: always at full
-  /// resolution. Default 100000 (see ComputeFeaturePointsOnProxy for the
-  /// measurements); ignored by the overload with a prebuilt solver.
-  Index ProxyFaces = 100000;
+  /// twice ProxyFaces faces has A computed on a coarse proxy of about
+  /// ProxyFaces faces, each of its vertices standing for a mesh vertex, then
+  /// carried back to every vertex; the candidates are the proxy's local
+  /// maxima (eq. 2 on the proxy), at the mesh vertices they stand for. (Below
+  /// twice, a proxy would save little: the benchmark's meshes, at most 56k
+  /// faces, are always computed at full resolution.) 0: always at full
+  /// resolution. Default 50000: on the 114 benchmark models subdivided to 16
+  /// times their faces (same shapes), scored on the originals through the
+  /// parent faces, mean 1 - RI 0.212 against 0.227 at full resolution (105
+  /// models proxied; 100000: 0.217), 2.6 s against 8.9 s per model (median);
+  /// see Documentation/Filters.md. Ignored by the overload with a prebuilt
+  /// solver.
+  Index ProxyFaces = 50000;
 };
 
 /// Output of ComputeFeaturePoints (all per-vertex arrays have #V entries).
@@ -183,7 +189,7 @@ FeaturePointResult ComputeFeaturePoints(GeodesicSolver& solver, const Points& V,
   const FeaturePointOptions& options = {}, const ProgressCallback& progress = {});
 
 /// Whether ComputeFeaturePoints(V, F, options) computes A on a coarse proxy
-/// for a mesh of `numFaces` faces (FeaturePointOptions::ProxyFaces).
+/// for a mesh of `numFaces` faces: more than twice ProxyFaces (> 0).
 bool UsesCoarseProxy(Index numFaces, const FeaturePointOptions& options);
 
 /**

@@ -187,7 +187,7 @@ private:
     return IndexRange{ base + off[i], base + off[i + 1] };
   }
   void Validate(const Points& V, const Triangles& F) const;
-  void BuildEdges(const Points& V, const Triangles& F);
+  void BuildEdges(const Points& V, const Triangles& F, const ProgressCallback& progress);
   void BuildComponents(const Triangles& F);
   void Orient(const Points& V, const Triangles& F);
   void BuildGeometry(const Points& V);
