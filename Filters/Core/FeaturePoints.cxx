@@ -484,12 +484,7 @@ FeaturePointResult ComputeFeaturePoints(const Points& V, const Triangles& F,
   }
   GeodesicSolver solver(V, F, options.Method, options.NumberOfThreads);
   // Solver setup is counted as the first 5% (Heat factorisation).
-  ProgressCallback rest;
-  if (progress)
-  {
-    rest = [&progress](double x) { return progress(0.05 + 0.95 * x); };
-  }
-  return ComputeFeaturePoints(solver, V, options, rest);
+  return ComputeFeaturePoints(solver, V, options, SubRange(progress, 0.05, 1.0));
 }
 
 FeaturePointResult ComputeFeaturePoints(GeodesicSolver& solver, const Points& V,

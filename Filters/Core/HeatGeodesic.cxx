@@ -36,15 +36,6 @@ Index FindRoot(std::vector<Index>& parent, Index x)
   return x;
 }
 
-// Progress of a sub-task mapped to [lo, hi] of the caller's range.
-ProgressCallback SubRange(const ProgressCallback& progress, double lo, double hi)
-{
-  if (!progress)
-  {
-    return {};
-  }
-  return [progress, lo, hi](double f) { return progress(lo + (hi - lo) * f); };
-}
 
 } // namespace
 

@@ -28,15 +28,6 @@ double StageStart(std::size_t i)
   return i < std::size(kPipelineStages) ? kPipelineStages[i].ProgressStart : 1.0;
 }
 
-/// Maps a stage's [0, 1] progress onto [lo, hi] of the whole run.
-ProgressCallback SubRange(const ProgressCallback& progress, double lo, double hi)
-{
-  if (!progress)
-  {
-    return {};
-  }
-  return [progress, lo, hi](double f) { return progress(lo + (hi - lo) * f); };
-}
 
 /// The given seeds in their order, repeats removed, with the role User.
 SeedResult GivenSeeds(const std::vector<Index>& ids, Index numVertices)

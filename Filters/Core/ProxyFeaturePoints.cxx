@@ -40,18 +40,14 @@ FeaturePointResult ComputeFeaturePointsOnProxy(const TriMeshTopology& topo, cons
   // The proxy costs a few linear passes; its heat method the rest.
   constexpr double kBuildShare = 0.05;
   ReportProgress(progress, 0.0);
-  const CoarseProxy proxy = BuildCoarseProxy(topo, V, options.ProxyFaces,
-    progress ? ProgressCallback([&progress](double x) { return progress(kBuildShare * x); })
-             : ProgressCallback());
+  const CoarseProxy proxy =
+    BuildCoarseProxy(topo, V, options.ProxyFaces, SubRange(progress, 0.0, kBuildShare));
   FeaturePointOptions onProxy = options;
   onProxy.ProxyFaces = 0;
   const TriMeshTopology proxyTopo(proxy.V, proxy.F);
   GeodesicSolver solver(proxyTopo, proxy.V, proxy.F, options.Method, options.NumberOfThreads);
-  FeaturePointResult coarse = ComputeFeaturePoints(solver, proxy.V, onProxy,
-    progress ? ProgressCallback([&progress](double x) {
-      return progress(kBuildShare + (0.98 - kBuildShare) * x);
-    })
-             : ProgressCallback());
+  FeaturePointResult coarse =
+    ComputeFeaturePoints(solver, proxy.V, onProxy, SubRange(progress, kBuildShare, 0.98));
   // The heat method's error on the proxy's uneven triangles puts ripples of
   // about one edge into A, and with them local maxima on flat parts (28
   // candidates instead of 6 on the four-arm sphere at 328k faces); two

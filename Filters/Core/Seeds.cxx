@@ -397,12 +397,7 @@ void ApplyCentreRule(const TriMeshTopology& topo, const Points& V,
   const std::vector<double>* kmin = minCurvature;
   if (needCurvature && !kmin)
   {
-    ProgressCallback sub;
-    if (progress)
-    {
-      sub = [&progress](double x) { return progress(0.4 + 0.5 * x); };
-    }
-    fitted = ComputeCurvatures(topo, V, CurvatureOptions{}, sub).MinCurvature;
+    fitted = ComputeCurvatures(topo, V, CurvatureOptions{}, SubRange(progress, 0.4, 0.9)).MinCurvature;
     kmin = &fitted;
   }
   std::vector<double> concavity(nv, 0.0);
@@ -540,12 +535,8 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
   }
   if (options.NumberOfSampleSeeds > 0)
   {
-    ProgressCallback sub;
-    if (progress)
-    {
-      sub = [&progress](double x) { return progress(0.95 + 0.05 * x); };
-    }
-    AddSampleSeeds(topo, V, options.NumberOfSampleSeeds, out, sub, options.SmallComponentAreaFraction);
+    AddSampleSeeds(topo, V, options.NumberOfSampleSeeds, out, SubRange(progress, 0.95, 1.0),
+      options.SmallComponentAreaFraction);
   }
   ReportProgress(progress, 1.0);
   return out;

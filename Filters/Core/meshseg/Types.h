@@ -65,6 +65,18 @@ inline void ReportProgress(const ProgressCallback& progress, double fraction)
   }
 }
 
+/// The callback seen by a sub-task that covers [lo, hi] of the caller's
+/// range: the sub-task's fraction f is reported as lo + (hi - lo) f. Empty
+/// when `progress` is.
+inline ProgressCallback SubRange(const ProgressCallback& progress, double lo, double hi)
+{
+  if (!progress)
+  {
+    return {};
+  }
+  return [progress, lo, hi](double f) { return progress(lo + (hi - lo) * f); };
+}
+
 /// Threads to use for a requested count: the count itself when > 0; 0 means
 /// automatic, two on a machine with two cores or more, else one; a negative
 /// count means one.
