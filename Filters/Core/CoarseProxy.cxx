@@ -3,6 +3,8 @@
 // transfer of proxy fields back to the mesh. See meshseg/CoarseProxy.h.
 #include "meshseg/CoarseProxy.h"
 
+#include "meshseg/DisjointSets.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,23 +12,12 @@
 #include <limits>
 #include <numeric>
 #include <string>
-#include <unordered_map>
 
 namespace meshseg
 {
 
 namespace
 {
-
-Index FindRoot(std::vector<Index>& parent, Index x)
-{
-  while (parent[x] != x)
-  {
-    parent[x] = parent[parent[x]]; // path halving
-    x = parent[x];
-  }
-  return x;
-}
 
 /// Clusters for cube side h: cluster id per vertex (-1 for isolated ones),
 /// numbered by their smallest vertex; returns the number of clusters.
@@ -43,19 +34,13 @@ Index Cluster(const TriMeshTopology& topo, const Points& V, const Eigen::RowVect
     cell[v] = (static_cast<std::int64_t>(q[0]) << 42) | (static_cast<std::int64_t>(q[1]) << 21) |
       static_cast<std::int64_t>(q[2]);
   }
-  std::vector<Index> parent(static_cast<std::size_t>(nv));
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(nv);
   for (Index e = 0; e < topo.NumEdges(); ++e)
   {
     const auto& ab = topo.EdgeVertices(e);
     if (cell[ab[0]] == cell[ab[1]])
     {
-      const Index ra = FindRoot(parent, ab[0]);
-      const Index rb = FindRoot(parent, ab[1]);
-      if (ra != rb)
-      {
-        parent[std::max(ra, rb)] = std::min(ra, rb); // root = smallest id
-      }
+      sets.Join(ab[0], ab[1]);
     }
   }
   cluster.assign(static_cast<std::size_t>(nv), -1);
@@ -66,7 +51,7 @@ Index Cluster(const TriMeshTopology& topo, const Points& V, const Eigen::RowVect
     {
       continue;
     }
-    const Index r = FindRoot(parent, v);
+    const Index r = sets.Find(v);
     cluster[v] = r == v ? count++ : cluster[r]; // r <= v: numbered already
   }
   return count;

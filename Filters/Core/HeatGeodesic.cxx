@@ -2,6 +2,7 @@
 #include "meshseg/HeatGeodesic.h"
 
 #include "meshseg/BlockLDLT.h"
+#include "meshseg/DisjointSets.h"
 #include "meshseg/LongEdgeRefinement.h"
 
 #include <algorithm>
@@ -24,16 +25,6 @@ using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point start)
 {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-Index FindRoot(std::vector<Index>& parent, Index x)
-{
-  while (parent[x] != x)
-  {
-    parent[x] = parent[parent[x]]; // path halving
-    x = parent[x];
-  }
-  return x;
 }
 
 
@@ -126,8 +117,7 @@ std::vector<double> HeatGeodesicSolver::BuildFaceData(const IntrinsicTriangulati
   this->FaceCot.reserve(3 * static_cast<size_t>(nf));
   this->FaceInv2A.reserve(static_cast<size_t>(nf));
   std::vector<double> mass(static_cast<size_t>(nv), 0.0);
-  std::vector<Index> parent(static_cast<size_t>(nv));
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(nv);
   for (Index f = 0; f < nf; ++f)
   {
     const double l[3] = { tri.FaceEdgeLength(f, 0), tri.FaceEdgeLength(f, 1),
@@ -151,15 +141,10 @@ std::vector<double> HeatGeodesicSolver::BuildFaceData(const IntrinsicTriangulati
       mass[v[c]] += area / 3.0; // barycentric lumping
     }
     this->FaceInv2A.push_back(1.0 / (2.0 * area));
-    // Components: union by smaller root id.
+    // Components (roots: the smallest vertex of each).
     for (int c = 1; c < 3; ++c)
     {
-      Index r0 = FindRoot(parent, v[0]);
-      Index r1 = FindRoot(parent, v[c]);
-      if (r0 != r1)
-      {
-        parent[std::max(r0, r1)] = std::min(r0, r1);
-      }
+      sets.Join(v[0], v[c]);
     }
   }
 
@@ -170,7 +155,7 @@ std::vector<double> HeatGeodesicSolver::BuildFaceData(const IntrinsicTriangulati
   this->Component.assign(static_cast<size_t>(nv), -1);
   for (Index i = 0; i < nv; ++i)
   {
-    const Index r = FindRoot(parent, i);
+    const Index r = sets.Find(i);
     if (r == i)
     {
       this->Component[i] = this->NComponents++;

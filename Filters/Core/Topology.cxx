@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshseg/Topology.h"
 
+#include "meshseg/DisjointSets.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -23,16 +25,6 @@ int SideDirection(const Index t[3], Index a, Index b)
     }
   }
   return -1;
-}
-
-Index FindRoot(std::vector<Index>& parent, Index x)
-{
-  while (parent[x] != x)
-  {
-    parent[x] = parent[parent[x]]; // path halving
-    x = parent[x];
-  }
-  return x;
 }
 } // namespace
 
@@ -241,18 +233,12 @@ void TriMeshTopology::TwoRing(Index v, std::vector<Index>& out) const
 
 void TriMeshTopology::BuildComponents(const Triangles& F)
 {
-  std::vector<Index> parent(NumV);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(NumV);
   for (Index f = 0; f < NumF; ++f)
   {
     for (int k = 1; k < 3; ++k)
     {
-      const Index r0 = FindRoot(parent, F(f, 0));
-      const Index r1 = FindRoot(parent, F(f, k));
-      if (r0 != r1)
-      {
-        parent[std::max(r0, r1)] = std::min(r0, r1);
-      }
+      sets.Join(F(f, 0), F(f, k));
     }
   }
   // Label components in the order of their smallest vertex id.
@@ -261,7 +247,7 @@ void TriMeshTopology::BuildComponents(const Triangles& F)
   NumComp = 0;
   for (Index v = 0; v < NumV; ++v)
   {
-    const Index r = FindRoot(parent, v);
+    const Index r = sets.Find(v);
     if (rootLabel[r] < 0)
     {
       rootLabel[r] = NumComp++;
