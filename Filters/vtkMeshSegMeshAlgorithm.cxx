@@ -3,6 +3,7 @@
 
 #include "vtkMeshSegCoreMesh.h"
 #include "vtkMeshSegDistributedMesh.h"
+#include "vtkMeshSegFilterSupport.h"
 #include "vtkMeshSegInputMapping.h"
 
 #include "meshseg/Clean.h"
@@ -13,7 +14,6 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkVersion.h"
 
 #include <string>
 #include <vector>
@@ -77,15 +77,9 @@ int vtkMeshSegMeshAlgorithm::RequestData(
   }
   // Preparing a mesh of millions of faces takes a second or more: an abort
   // is honoured between its passes too (an aborted run has empty outputs).
-  auto aborted = [this]() {
-    this->UpdateProgress(0.0);
-#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
-    return this->CheckAbort();
-#else
-    return this->GetAbortExecute() != 0;
-#endif
-  };
-  if (aborted())
+  // Its reports are all at 0: the core's stages come after it.
+  const meshseg::ProgressCallback preparing = vtkMeshSegInternal::MakeProgress(this, 0.0, 0.0);
+  if (!preparing(0.0))
   {
     return 1;
   }
@@ -95,7 +89,7 @@ int vtkMeshSegMeshAlgorithm::RequestData(
   meshseg::CleanMeshResult clean;
   try
   {
-    clean = meshseg::CleanMesh(V, F, options, [&aborted](double) { return !aborted(); });
+    clean = meshseg::CleanMesh(V, F, options, preparing); // its last report follows its last pass
   }
   catch (const meshseg::Aborted&)
   {
@@ -105,10 +99,6 @@ int vtkMeshSegMeshAlgorithm::RequestData(
   {
     vtkErrorMacro("Cannot " << this->GetActionDescription() << ": " << e.what());
     return 0;
-  }
-  if (aborted())
-  {
-    return 1;
   }
   if (clean.F.rows() == 0)
   {

@@ -234,7 +234,7 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
       st.Nb.Y.clear();
       st.Nb.Z.clear();
       double s2 = 0.0;
-      for (std::size_t i = 1; i < st.Ring.size(); ++i) // st.Ring[0] is v itself
+      for (std::size_t i = 1; i < st.Ring.size(); ++i) // the ring's first entry is v itself
       {
         const Eigen::Vector3d q = V.row(st.Ring[i]).transpose() - p;
         const double x = q.dot(t1), y = q.dot(t2), z = q.dot(n);
@@ -259,7 +259,7 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
       ok = FitQuadric(st.Nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
       if (!ok)
       {
-        // Too few neighbours or a degenerate configuration: widen by one st.Ring.
+        // Too few neighbours or a degenerate configuration: widen by one ring.
         addRing();
         buildNeighbourhood();
         ok = FitQuadric(st.Nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);

@@ -518,8 +518,7 @@ FeaturePointResult ComputeFeaturePoints(GeodesicSolver& solver, const Points& V,
   }
 
   out.NormalizedAverageGeodesicDistance = NormalizedPerComponent(topo, out.AverageGeodesicDistance);
-  const std::vector<double>& A = out.AverageGeodesicDistance;
-  out.FeaturePoint = StrictLocalMaxima(topo, A);
+  out.FeaturePoint = StrictLocalMaxima(topo, out.AverageGeodesicDistance);
   ReportProgress(progress, 1.0);
   return out;
 }

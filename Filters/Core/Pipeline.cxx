@@ -5,8 +5,8 @@
 #include "meshseg/Smoothing.h"
 
 #include <chrono>
-#include <iterator>
 #include <cmath>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>

@@ -4,6 +4,7 @@
 #include "meshseg/CoarseProxy.h"
 #include "meshseg/FeaturePoints.h"
 
+#include <vector>
 
 namespace meshseg
 {

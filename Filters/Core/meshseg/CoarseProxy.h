@@ -25,7 +25,8 @@
  *    MeshVertexOf), so a result found at a proxy vertex (a local maximum of
  *    A) is placed at a vertex of the mesh. Centroids rather than the members'
  *    own positions: the proxy's surface is smoother, and on the benchmark
- *    (below) the heat method's A on it came closer to the full resolution.
+ *    the heat method's A on it came closer to the full resolution (see
+ *    FeaturePointOptions::ProxyFaces).
  *  - Proxy faces: the mesh's faces whose three corners are in three
  *    different clusters, each set of three clusters once (the first such
  *    face in face order and its orientation), without faces of zero area.
