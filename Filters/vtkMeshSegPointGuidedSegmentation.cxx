@@ -198,7 +198,6 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
   const auto start = std::chrono::steady_clock::now();
   meshseg::PipelineOptions options;
   options.Curvature = vtkMeshSegInternal::CurvatureOptionsOf(this);
-  options.Curvature.NumberOfThreads = this->NumberOfThreads; // the fits' too
   options.FeaturePoints = vtkMeshSegInternal::FeaturePointOptionsOf(
     this->FeaturePointMode, this->NumberOfSamples, this->GeodesicMethod, this->NumberOfThreads,
     this->ProxyFaces);

@@ -80,8 +80,8 @@ public:
   /**
    * Feature points (see vtkMeshSegFeaturePoints; meshseg::FeaturePointOptions):
    * FeaturePointMode ALL or SAMPLED, the number of samples, the threads of the
-   * geodesic solver and of the curvature fits (0 automatic; no effect on the
-   * result) and the solver's method EXACT, HEAT or DIJKSTRA.
+   * geodesic solver (0 automatic; no effect on the result) and its method
+   * EXACT, HEAT or DIJKSTRA.
    */
   vtkSetClampMacro(FeaturePointMode, int, ALL, SAMPLED);
   vtkGetMacro(FeaturePointMode, int);

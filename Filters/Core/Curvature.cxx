@@ -5,10 +5,8 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <string>
-#include <thread>
 
 namespace meshseg
 {
@@ -181,18 +179,23 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
   res.MaxDirection.setZero(nv, 3);
 
   const Points& normals = topo.VertexNormals();
-  // Each thread's BFS state: visited stamps (= current vertex id), the ring
-  // buffer with level boundaries, the neighbourhood, its fallback counts.
-  struct FitState
+  // BFS state reused for all vertices: visited stamps (= current vertex id)
+  // and the ring buffer with level boundaries.
+  std::vector<Index> stamp(static_cast<std::size_t>(nv), -1);
+  std::vector<Index> ring;
+  ring.reserve(256);
+  Neighbourhood nb;
+  nb.X.reserve(256);
+  nb.Y.reserve(256);
+  nb.Z.reserve(256);
+
+  const Index progressStep = 4096;
+  for (Index v = 0; v < nv; ++v)
   {
-    std::vector<Index> Stamp;
-    std::vector<Index> Ring;
-    Neighbourhood Nb;
-    Index Widened = 0, Reduced = 0, Failed = 0;
-  };
-  // One vertex's fit; it writes only vertex v's entries, so vertices can be
-  // fitted in any order and on any thread with the same result.
-  auto fitVertex = [&](Index v, FitState& st) {
+    if (v % progressStep == 0)
+    {
+      ReportProgress(progress, static_cast<double>(v) / static_cast<double>(std::max<Index>(nv, 1)));
+    }
     Eigen::Vector3d n = normals.row(v).transpose();
     const bool hasNormal = n.allFinite() && n.squaredNorm() > 0.25;
     if (hasNormal)
@@ -209,41 +212,41 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
 
     // Ring collection by BFS over mesh edges; `levelEnd` marks where the
     // current ring ends so that one more ring can be appended if needed.
-    st.Ring.clear();
-    st.Stamp[v] = v;
+    ring.clear();
+    stamp[v] = v;
     std::size_t levelBegin = 0;
-    st.Ring.push_back(v);
+    ring.push_back(v);
     std::size_t levelEnd = 1;
     auto addRing = [&]() {
       for (std::size_t i = levelBegin; i < levelEnd; ++i)
       {
-        for (Index w : topo.OneRing(st.Ring[i]))
+        for (Index w : topo.OneRing(ring[i]))
         {
-          if (st.Stamp[w] != v)
+          if (stamp[w] != v)
           {
-            st.Stamp[w] = v;
-            st.Ring.push_back(w);
+            stamp[w] = v;
+            ring.push_back(w);
           }
         }
       }
       levelBegin = levelEnd;
-      levelEnd = st.Ring.size();
+      levelEnd = ring.size();
     };
     auto buildNeighbourhood = [&]() {
-      st.Nb.X.clear();
-      st.Nb.Y.clear();
-      st.Nb.Z.clear();
+      nb.X.clear();
+      nb.Y.clear();
+      nb.Z.clear();
       double s2 = 0.0;
-      for (std::size_t i = 1; i < st.Ring.size(); ++i) // the ring's first entry is v itself
+      for (std::size_t i = 1; i < ring.size(); ++i) // ring[0] is v itself
       {
-        const Eigen::Vector3d q = V.row(st.Ring[i]).transpose() - p;
+        const Eigen::Vector3d q = V.row(ring[i]).transpose() - p;
         const double x = q.dot(t1), y = q.dot(t2), z = q.dot(n);
-        st.Nb.X.push_back(x);
-        st.Nb.Y.push_back(y);
-        st.Nb.Z.push_back(z);
+        nb.X.push_back(x);
+        nb.Y.push_back(y);
+        nb.Z.push_back(z);
         s2 += x * x + y * y;
       }
-      st.Nb.Scale = st.Nb.X.empty() ? 0.0 : std::sqrt(s2 / static_cast<double>(st.Nb.X.size()));
+      nb.Scale = nb.X.empty() ? 0.0 : std::sqrt(s2 / static_cast<double>(nb.X.size()));
     };
     for (int k = 0; k < options.NumberOfRings; ++k)
     {
@@ -256,31 +259,31 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
     if (hasNormal)
     {
       buildNeighbourhood();
-      ok = FitQuadric(st.Nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
+      ok = FitQuadric(nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
       if (!ok)
       {
         // Too few neighbours or a degenerate configuration: widen by one ring.
         addRing();
         buildNeighbourhood();
-        ok = FitQuadric(st.Nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
+        ok = FitQuadric(nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
         if (ok)
         {
-          ++st.Widened;
+          ++res.NumWidened;
         }
         else if (options.FitLinearTerms)
         {
           // Last resort: trust the vertex normal, fit 3 terms only.
-          ok = FitQuadric(st.Nb, false, t1, t2, n, kmin, kmax, dmin, dmax);
+          ok = FitQuadric(nb, false, t1, t2, n, kmin, kmax, dmin, dmax);
           if (ok)
           {
-            ++st.Reduced;
+            ++res.NumReducedFit;
           }
         }
       }
     }
     if (!ok)
     {
-      ++st.Failed;
+      ++res.NumFailed;
       kmin = kmax = 0.0;
       dmin = t1;
       dmax = t2;
@@ -290,74 +293,13 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
     res.Mean[v] = 0.5 * (kmin + kmax);
     res.Gauss[v] = kmin * kmax;
     res.Absolute[v] = std::abs(kmin) + std::abs(kmax);
-    const double h = st.Nb.Scale;
+    const double h = nb.Scale;
     const bool flat = !ok ||
       (std::abs(kmin) * h < kFlatTolerance && std::abs(kmax) * h < kFlatTolerance);
     // atan2 form of (2/pi) atan((kmax+kmin)/(kmax-kmin)); kmax - kmin >= 0.
     res.ShapeIndex[v] = flat ? 0.0 : (2.0 / kPi) * std::atan2(kmax + kmin, kmax - kmin);
     res.MinDirection.row(v) = dmin.transpose();
     res.MaxDirection.row(v) = dmax.transpose();
-  };
-
-  // Chunks of vertices handed out to the threads; the calling thread reports
-  // progress (and so can abort) between its chunks.
-  constexpr Index kChunk = 4096;
-  const int threads =
-    std::max(1, std::min<int>(ResolveThreadCount(options.NumberOfThreads), (nv + kChunk - 1) / kChunk));
-  std::vector<FitState> states(static_cast<std::size_t>(threads));
-  for (FitState& st : states)
-  {
-    st.Stamp.assign(static_cast<std::size_t>(nv), -1);
-    st.Ring.reserve(256);
-    st.Nb.X.reserve(256);
-    st.Nb.Y.reserve(256);
-    st.Nb.Z.reserve(256);
-  }
-  std::atomic<Index> next(0);
-  std::atomic<bool> stop(false);
-  auto fitChunk = [&](FitState& st) {
-    const Index begin = next.fetch_add(kChunk);
-    for (Index v = begin; v < std::min(nv, begin + kChunk); ++v)
-    {
-      fitVertex(v, st);
-    }
-    return begin < nv;
-  };
-  std::vector<std::thread> workers;
-  for (int t = 1; t < threads; ++t)
-  {
-    workers.emplace_back([&, t]() {
-      while (!stop.load() && fitChunk(states[t]))
-      {
-      }
-    });
-  }
-  try
-  {
-    do
-    {
-      ReportProgress(progress,
-        std::min(1.0, static_cast<double>(next.load()) / static_cast<double>(std::max<Index>(nv, 1))));
-    } while (fitChunk(states[0]));
-  }
-  catch (...)
-  {
-    stop.store(true);
-    for (std::thread& w : workers)
-    {
-      w.join();
-    }
-    throw;
-  }
-  for (std::thread& w : workers)
-  {
-    w.join();
-  }
-  for (const FitState& st : states)
-  {
-    res.NumWidened += st.Widened;
-    res.NumReducedFit += st.Reduced;
-    res.NumFailed += st.Failed;
   }
   ReportProgress(progress, 1.0);
   return res;

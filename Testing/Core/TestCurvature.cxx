@@ -431,32 +431,3 @@ TEST(Curvature, PSBMeshNoNaNAndTiming)
   }
   EXPECT_EQ(meshes, 18);
 }
-
-// The fits run in chunks over threads: one, two and three threads give the
-// same bits, fallback counts included, on a mesh of several chunks with a
-// boundary (where fits widen); aborting stops them all.
-TEST(Curvature, ThreadCountDoesNotChangeTheResult)
-{
-  const mt::Mesh m = mt::Saddle(120, 1.0); // 14,641 vertices: four chunks
-  const TriMeshTopology topo(m.V, m.F);
-  CurvatureOptions one;
-  one.NumberOfThreads = 1;
-  const CurvatureResult a = ComputeCurvatures(topo, m.V, one);
-  for (int threads : { 2, 3 })
-  {
-    CurvatureOptions o;
-    o.NumberOfThreads = threads;
-    const CurvatureResult b = ComputeCurvatures(topo, m.V, o);
-    EXPECT_EQ(a.MinCurvature, b.MinCurvature) << threads;
-    EXPECT_EQ(a.MaxCurvature, b.MaxCurvature) << threads;
-    EXPECT_EQ(a.ShapeIndex, b.ShapeIndex) << threads;
-    EXPECT_TRUE(a.MinDirection == b.MinDirection) << threads;
-    EXPECT_EQ(a.NumWidened, b.NumWidened) << threads;
-    EXPECT_EQ(a.NumReducedFit, b.NumReducedFit) << threads;
-    EXPECT_EQ(a.NumFailed, b.NumFailed) << threads;
-  }
-  CurvatureOptions two;
-  two.NumberOfThreads = 2;
-  int calls = 0;
-  EXPECT_THROW(ComputeCurvatures(topo, m.V, two, [&calls](double) { return ++calls < 2; }), meshseg::Aborted);
-}

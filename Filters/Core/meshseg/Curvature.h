@@ -81,9 +81,6 @@ struct CurvatureOptions
   /// file documentation). When false, the vertex normal is taken as exact and
   /// only z = a x^2 + b x y + c y^2 is fitted.
   bool FitLinearTerms = true;
-  /// Threads of the fits: 0 automatic (two on two cores or more), 1 none.
-  /// The result does not depend on it.
-  int NumberOfThreads = 0;
 };
 
 /// Per-vertex curvature quantities (all arrays have #V entries / rows).
