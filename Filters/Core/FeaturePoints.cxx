@@ -482,9 +482,10 @@ FeaturePointResult ComputeFeaturePoints(const Points& V, const Triangles& F,
     const TriMeshTopology topo(V, F);
     return ComputeFeaturePointsOnProxy(topo, V, options, progress);
   }
-  GeodesicSolver solver(V, F, options.Method, options.NumberOfThreads);
-  // Solver setup is counted as the first 5% (Heat factorisation).
-  return ComputeFeaturePoints(solver, V, options, SubRange(progress, 0.05, 1.0));
+  // The solver's set-up (the heat method's factorisations) reports the
+  // first third.
+  GeodesicSolver solver(V, F, options.Method, options.NumberOfThreads, SubRange(progress, 0.0, 1.0 / 3.0));
+  return ComputeFeaturePoints(solver, V, options, SubRange(progress, 1.0 / 3.0, 1.0));
 }
 
 FeaturePointResult ComputeFeaturePoints(GeodesicSolver& solver, const Points& V,

@@ -118,18 +118,18 @@ std::vector<Index> NearestSourceLabels(const TriMeshTopology& topo,
 
 } // namespace
 
-GeodesicSolver::GeodesicSolver(
-  const Points& points, const Triangles& F, GeodesicMethod method, int threads)
+GeodesicSolver::GeodesicSolver(const Points& points, const Triangles& F, GeodesicMethod method,
+  int threads, const ProgressCallback& progress)
   : Kind(method)
   , V(points)
   , OwnedTopology(std::make_unique<TriMeshTopology>(points, F))
   , Topo(OwnedTopology.get())
 {
-  this->Build(F, threads);
+  this->Build(F, threads, progress);
 }
 
 GeodesicSolver::GeodesicSolver(const TriMeshTopology& topology, const Points& points,
-  const Triangles& F, GeodesicMethod method, int threads)
+  const Triangles& F, GeodesicMethod method, int threads, const ProgressCallback& progress)
   : Kind(method)
   , V(points)
   , Topo(&topology)
@@ -138,10 +138,10 @@ GeodesicSolver::GeodesicSolver(const TriMeshTopology& topology, const Points& po
   {
     throw Error("GeodesicSolver: the points do not match the topology");
   }
-  this->Build(F, threads);
+  this->Build(F, threads, progress);
 }
 
-void GeodesicSolver::Build(const Triangles& F, int threads)
+void GeodesicSolver::Build(const Triangles& F, int threads, const ProgressCallback& progress)
 {
   if (threads < 0)
   {
@@ -161,7 +161,7 @@ void GeodesicSolver::Build(const Triangles& F, int threads)
     {
       HeatGeodesicOptions options;
       options.NumberOfThreads = this->Threads;
-      Heat = std::make_unique<HeatGeodesicSolver>(V, F, options);
+      Heat = std::make_unique<HeatGeodesicSolver>(V, F, options, progress);
       break;
     }
     default:

@@ -103,9 +103,12 @@ PipelineResult RunPipeline(
     }
     else
     {
-      GeodesicSolver solver(topo, G, F, options.FeaturePoints.Method, options.FeaturePoints.NumberOfThreads);
-      r.FeaturePoints =
-        ComputeFeaturePoints(solver, G, options.FeaturePoints, SubRange(progress, StageStart(2), StageStart(3)));
+      // The solver's set-up (the heat method's factorisations) reports the
+      // first third of the stage.
+      const double s2 = StageStart(2), s3 = StageStart(3), setUp = s2 + (s3 - s2) / 3.0;
+      GeodesicSolver solver(topo, G, F, options.FeaturePoints.Method, options.FeaturePoints.NumberOfThreads,
+        SubRange(progress, s2, setUp));
+      r.FeaturePoints = ComputeFeaturePoints(solver, G, options.FeaturePoints, SubRange(progress, setUp, s3));
     }
     t3 = Clock::now();
     r.Seeds = SelectSeeds(topo, G, r.FeaturePoints.AverageGeodesicDistance,

@@ -46,9 +46,11 @@ FeaturePointResult ComputeFeaturePointsOnProxy(const TriMeshTopology& topo, cons
   FeaturePointOptions onProxy = options;
   onProxy.ProxyFaces = 0;
   const TriMeshTopology proxyTopo(proxy.V, proxy.F);
-  GeodesicSolver solver(proxyTopo, proxy.V, proxy.F, options.Method, options.NumberOfThreads);
-  FeaturePointResult coarse =
-    ComputeFeaturePoints(solver, proxy.V, onProxy, SubRange(progress, kBuildShare, 0.98));
+  // The proxy's heat method: its set-up a third, its fields the rest.
+  const double setUp = kBuildShare + (0.98 - kBuildShare) / 3.0;
+  GeodesicSolver solver(proxyTopo, proxy.V, proxy.F, options.Method, options.NumberOfThreads,
+    SubRange(progress, kBuildShare, setUp));
+  FeaturePointResult coarse = ComputeFeaturePoints(solver, proxy.V, onProxy, SubRange(progress, setUp, 0.98));
   // The heat method's error on the proxy's uneven triangles puts ripples of
   // about one edge into A, and with them local maxima on flat parts (28
   // candidates instead of 6 on the four-arm sphere at 328k faces); two

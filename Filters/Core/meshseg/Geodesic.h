@@ -67,17 +67,21 @@ public:
    *                   concurrent factorisations and blocks); 0 = automatic
    *                   (two on a machine with two cores or more), 1 = none.
    *                   Results do not depend on it.
+   * @param[in] progress optional; reports the precomputation (Heat: the flips,
+   *                   the assembly, the factorisations); returning false
+   *                   throws meshseg::Aborted.
    * @throws meshseg::Error on invalid input (see TriMeshTopology).
    */
   GeodesicSolver(const Points& V, const Triangles& F, GeodesicMethod method = GeodesicMethod::Exact,
-    int threads = 0);
+    int threads = 0, const ProgressCallback& progress = {});
   /**
    * The same on a topology built already from (V, F), which the solver
    * borrows: it must outlive the solver.
    * @throws meshseg::Error when V does not match the topology.
    */
   GeodesicSolver(const TriMeshTopology& topology, const Points& V, const Triangles& F,
-    GeodesicMethod method = GeodesicMethod::Exact, int threads = 0);
+    GeodesicMethod method = GeodesicMethod::Exact, int threads = 0,
+    const ProgressCallback& progress = {});
   ~GeodesicSolver();
   GeodesicSolver(const GeodesicSolver&) = delete;
   GeodesicSolver& operator=(const GeodesicSolver&) = delete;
@@ -115,7 +119,7 @@ public:
   const TriMeshTopology& Topology() const { return *Topo; }
 
 private:
-  void Build(const Triangles& F, int threads);
+  void Build(const Triangles& F, int threads, const ProgressCallback& progress);
 
   GeodesicMethod Kind;
   int Threads = 1; // resolved thread count (>= 1)
