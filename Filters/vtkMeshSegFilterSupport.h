@@ -125,6 +125,7 @@ meshseg::SegmentationOptions SegmentationOptionsOf(Filter* f)
   o.ConcaveCreaseFactor = f->GetConcaveCreaseFactor();
   o.MergeConcavityThreshold = f->GetMergeConcavityThreshold();
   o.MergeNeckRatio = f->GetMergeNeckRatio();
+  o.MergeBendRadius = f->GetMergeBendRadius();
   o.BoundaryRefinementRings = f->GetBoundaryRefinementRings();
   o.NumberOfSegments = f->GetNumberOfSegments();
   return o;
@@ -145,6 +146,7 @@ void SetSegmentationOptions(Filter* f, const meshseg::SegmentationOptions& o)
   f->SetConcaveCreaseFactor(o.ConcaveCreaseFactor);
   f->SetMergeConcavityThreshold(o.MergeConcavityThreshold);
   f->SetMergeNeckRatio(o.MergeNeckRatio);
+  f->SetMergeBendRadius(o.MergeBendRadius);
   f->SetBoundaryRefinementRings(o.BoundaryRefinementRings);
   f->SetNumberOfSegments(o.NumberOfSegments);
 }
@@ -166,6 +168,7 @@ void PrintSegmentationOptions(Filter* f, ostream& os, vtkIndent indent)
   os << indent << "ConcaveCreaseFactor: " << f->GetConcaveCreaseFactor() << "\n";
   os << indent << "MergeConcavityThreshold: " << f->GetMergeConcavityThreshold() << "\n";
   os << indent << "MergeNeckRatio: " << f->GetMergeNeckRatio() << "\n";
+  os << indent << "MergeBendRadius: " << f->GetMergeBendRadius() << "\n";
   os << indent << "BoundaryRefinementRings: " << f->GetBoundaryRefinementRings() << "\n";
   os << indent << "NumberOfSegments: " << f->GetNumberOfSegments() << "\n";
 }

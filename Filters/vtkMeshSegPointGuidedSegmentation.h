@@ -174,6 +174,18 @@ public:
 
   ///@{
   /**
+   * How far from a boundary its bend is measured in that merge, as a
+   * fraction of the square root of the connected component's area (0: the
+   * faces around each boundary edge only, whose reach shrinks on finer
+   * meshes; up to 0.5). Meaning and default:
+   * meshseg::SegmentationOptions::MergeBendRadius.
+   */
+  vtkSetClampMacro(MergeBendRadius, double, 0.0, 0.5);
+  vtkGetMacro(MergeBendRadius, double);
+  ///@}
+
+  ///@{
+  /**
    * Beyond the paper: each boundary between two segments moves to the
    * minimum cut (short, along concave creases) of the faces within this
    * many face rings of it; 0 off, up to 100, default 4. Meaning:
@@ -278,6 +290,7 @@ protected:
   double ConcaveCreaseFactor = 0.0;
   double MergeConcavityThreshold = 0.0;
   double MergeNeckRatio = 0.0;
+  double MergeBendRadius = 0.0;
   int BoundaryRefinementRings = 0;
   int NumberOfSegments = 0;
 

@@ -503,6 +503,11 @@
         <DoubleRangeDomain name="range" min="0" max="1000" />
         <Documentation>Beyond the paper: a boundary shorter than this times sqrt(area of the smaller segment) merges last, so that arms and legs stay parts (0: off).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MergeBendRadius" label="Merge Bend Radius" command="SetMergeBendRadius"
+                            number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.5" />
+        <Documentation>Beyond the paper: how far from a boundary its bend is measured for that merge, as a fraction of sqrt(component area), so that a crease bends alike on a coarse and a fine mesh (0: the faces around each boundary edge).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryRefinementRings" label="Boundary Refinement Rings" command="SetBoundaryRefinementRings"
                          number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100" />
@@ -528,6 +533,7 @@
         <Property name="MinimumSegmentAreaFraction" />
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
+        <Property name="MergeBendRadius" />
         <Property name="BoundaryRefinementRings" />
         <Property name="ConcaveCreaseFactor" />
       </PropertyGroup>
@@ -747,6 +753,11 @@
         <DoubleRangeDomain name="range" min="0" max="1000" />
         <Documentation>Beyond the paper: a boundary shorter than this times sqrt(area of the smaller segment) merges last, so that arms and legs stay parts (0: off).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MergeBendRadius" label="Merge Bend Radius" command="SetMergeBendRadius"
+                            number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.5" />
+        <Documentation>Beyond the paper: how far from a boundary its bend is measured for that merge, as a fraction of sqrt(component area), so that a crease bends alike on a coarse and a fine mesh (0: the faces around each boundary edge).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryRefinementRings" label="Boundary Refinement Rings" command="SetBoundaryRefinementRings"
                          number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100" />
@@ -797,6 +808,7 @@
         <Property name="MinimumSegmentAreaFraction" />
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
+        <Property name="MergeBendRadius" />
         <Property name="BoundaryRefinementRings" />
         <Property name="ConcaveCreaseFactor" />
       </PropertyGroup>

@@ -30,12 +30,13 @@ mkdir -p "$logs"
 export MESHSEG_SHARED_DIR="${MESHSEG_SHARED_DIR:-$root/../shared}"
 # Left out: the five cases that loop over benchmark meshes of up to 50k faces
 # (exact geodesics, heat against exact, curvature on every mesh, the metrics
-# and the benchmark library's means against SegEval's values), and the
-# pipeline on 1.3 million faces (the coarse proxy's large-mesh case). They take seconds to minutes each natively, 10
-# to 20 times that under Valgrind, and run code the other cases run on
-# smaller meshes.
+# and the benchmark library's means against SegEval's values), the
+# pipeline on 1.3 million faces (the coarse proxy's large-mesh case) and
+# the benchmark meshes at 16 times their faces (Resolution.*). They take
+# seconds to minutes each natively, 10 to 20 times that under Valgrind, and
+# run code the other cases run on smaller meshes.
 # MESHSEG_MEMCHECK_FILTER='*' runs every case.
-filter="${MESHSEG_MEMCHECK_FILTER:--ExactGeodesic.BenchmarkMeshes:HeatGeodesic.BenchmarkMeshesAgainstExactGeodesics:Curvature.PSBMeshNoNaNAndTiming:SegmentationMetrics.MatchesSegEvalOnPSB:BenchmarkLibrary.MatchesTheBenchmarksPerModelMeans:CoarseProxy.MillionFacePipeline}"
+filter="${MESHSEG_MEMCHECK_FILTER:--ExactGeodesic.BenchmarkMeshes:HeatGeodesic.BenchmarkMeshesAgainstExactGeodesics:Curvature.PSBMeshNoNaNAndTiming:SegmentationMetrics.MatchesSegEvalOnPSB:BenchmarkLibrary.MatchesTheBenchmarksPerModelMeans:CoarseProxy.MillionFacePipeline:Resolution.*}"
 
 run_one() {
   local program="$1" name start status

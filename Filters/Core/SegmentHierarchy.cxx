@@ -15,31 +15,70 @@ namespace
 {
 
 /**
- * The bend across mesh edge `e`, a cut between the faces of fine segments a
- * and b: the angle between the area-weighted normals of a's and of b's faces
- * around the edge (the faces with a vertex of e), positive when the two
- * sides fold towards each other (concave), (n_b - n_a).(c_b - c_a) < 0 with
- * c the sides' area centroids, negative when they fold away. Each side's normal is its own faces' only,
- * so that a crease that the cut touches at one end (where the pieces of a
- * flat disc meet its rim) does not bend the cut.
+ * The faces around mesh edge `e` whose bend is measured: the faces with a
+ * vertex of e, and with `radius` > 0 also the faces of fine segments a and b
+ * reached from those through faces of the same segment whose centroids lie
+ * within `radius` of e's midpoint. `stamp` (one entry per face, none equal
+ * to `mark` on entry) marks the faces taken.
  */
-double BendAcross(const TriMeshTopology& topo, const Points& V, const std::vector<Index>& faceLabels,
-  Index e, Index a, Index b, std::vector<Index>& faces)
+void FacesAroundEdge(const TriMeshTopology& topo, const Points& V, const Points& centroids,
+  const std::vector<Index>& faceLabels, Index e, Index a, Index b, double radius, std::vector<Index>& stamp,
+  Index mark, std::vector<Index>& faces)
 {
   faces.clear();
   for (Index v : topo.EdgeVertices(e))
   {
     for (Index f : topo.VertexFaces(v))
     {
-      faces.push_back(f);
+      if (stamp[f] != mark)
+      {
+        stamp[f] = mark;
+        faces.push_back(f);
+      }
     }
   }
-  std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  if (!(radius > 0.0))
+  {
+    return;
+  }
+  const Eigen::RowVector3d middle = 0.5 * (V.row(topo.EdgeVertices(e)[0]) + V.row(topo.EdgeVertices(e)[1]));
+  const double r2 = radius * radius;
+  for (std::size_t next = 0; next < faces.size(); ++next)
+  {
+    const Index f = faces[next];
+    if (faceLabels[f] != a && faceLabels[f] != b)
+    {
+      continue; // taken as a face around the edge, but not walked through
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      for (Index g : topo.EdgeFaces(topo.FaceEdge(f, k)))
+      {
+        if (stamp[g] != mark && faceLabels[g] == faceLabels[f] && (centroids.row(g) - middle).squaredNorm() <= r2)
+        {
+          stamp[g] = mark;
+          faces.push_back(g);
+        }
+      }
+    }
+  }
+}
+
+/**
+ * The bend across mesh edge `e`, a cut between the faces of fine segments a
+ * and b: the angle between the area-weighted normals of a's and of b's faces
+ * among `faces` (FacesAroundEdge), positive when the two sides fold towards
+ * each other (concave), (n_b - n_a).(c_b - c_a) < 0 with c the sides' area
+ * centroids, negative when they fold away. Each side's normal is its own
+ * faces' only, so that a crease that the cut touches at one end (where the
+ * pieces of a flat disc meet its rim) does not bend the cut.
+ */
+double BendAcross(const TriMeshTopology& topo, const Points& centroids, const std::vector<Index>& faceLabels,
+  Index a, Index b, const std::vector<Index>& faces)
+{
   Eigen::RowVector3d normal[2] = { Eigen::RowVector3d::Zero(), Eigen::RowVector3d::Zero() };
   Eigen::RowVector3d centroid[2] = { Eigen::RowVector3d::Zero(), Eigen::RowVector3d::Zero() };
   double area[2] = { 0.0, 0.0 };
-  const Triangles& F = topo.OrientedFaces();
   for (Index f : faces)
   {
     const int side = faceLabels[f] == a ? 0 : faceLabels[f] == b ? 1 : -1;
@@ -49,7 +88,7 @@ double BendAcross(const TriMeshTopology& topo, const Points& V, const std::vecto
       continue;
     }
     normal[side] += A * topo.FaceNormals().row(f);
-    centroid[side] += (A / 3.0) * (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2)));
+    centroid[side] += A * centroids.row(f);
     area[side] += A;
   }
   const double na = normal[0].norm(), nb = normal[1].norm();
@@ -65,13 +104,27 @@ double BendAcross(const TriMeshTopology& topo, const Points& V, const std::vecto
 
 /// The boundaries between fine segments, one entry per mesh edge between
 /// faces of two segments: its length, length times its concave bend and
-/// length times its bend either way (BendAcross).
-std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Points& V, const SegmentLabels& fine)
+/// length times its bend either way (BendAcross, over the faces within
+/// `radiusFraction` times the square root of the segments' component area).
+std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Points& V, const SegmentLabels& fine,
+  const std::vector<double>& componentArea, double radiusFraction, const ProgressCallback& progress)
 {
+  const Triangles& F = topo.OrientedFaces();
+  Points centroids(topo.NumFaces(), 3);
+  for (Index f = 0; f < topo.NumFaces(); ++f)
+  {
+    centroids.row(f) = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
+  }
   std::vector<RegionBoundary> boundaries;
   std::vector<Index> faces;
+  std::vector<Index> stamp(static_cast<std::size_t>(topo.NumFaces()), -1);
+  Index mark = 0;
   for (Index e = 0; e < topo.NumEdges(); ++e)
   {
+    if (e % 65536 == 0)
+    {
+      ReportProgress(progress, static_cast<double>(e) / static_cast<double>(topo.NumEdges()));
+    }
     const IndexRange ef = topo.EdgeFaces(e);
     for (Index k = 1; k < ef.size(); ++k)
     {
@@ -79,7 +132,9 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
       if (a != b)
       {
         const double length = topo.EdgeLength(e);
-        const double bend = BendAcross(topo, V, fine.FaceLabels, e, a, b, faces);
+        const double radius = radiusFraction * std::sqrt(componentArea[a]);
+        FacesAroundEdge(topo, V, centroids, fine.FaceLabels, e, a, b, radius, stamp, mark++, faces);
+        const double bend = BendAcross(topo, centroids, fine.FaceLabels, a, b, faces);
         boundaries.push_back({ a, b, length, length * std::max(bend, 0.0), length * std::abs(bend) });
       }
     }
@@ -137,7 +192,8 @@ bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
 } // namespace
 
 std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Points& V,
-  const SegmentLabels& fine, const SegmentationOptions& options, Index& automaticMerges)
+  const SegmentLabels& fine, const SegmentationOptions& options, Index& automaticMerges,
+  const ProgressCallback& progress)
 {
   const Index n = static_cast<Index>(fine.SeedIndex.size());
   LabelAreas areas = AreasOfLabels(topo, fine.FaceLabels, n);
@@ -149,7 +205,8 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
     threshold[p] = options.MinimumSegmentAreaFraction * segmentComponentArea[p];
   }
   RegionGraph graph(n);
-  std::vector<RegionBoundary> boundaries = FineBoundaries(topo, V, fine);
+  std::vector<RegionBoundary> boundaries =
+    FineBoundaries(topo, V, fine, segmentComponentArea, options.MergeBendRadius, progress);
   graph.Build(boundaries);
 
   std::vector<SegmentMerge> order;

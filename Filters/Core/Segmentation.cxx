@@ -97,6 +97,7 @@ void CheckInput(const TriMeshTopology& topo, const Points& V, const CurvatureRes
   CheckWeight(options.CurvatureWeight, "CurvatureWeight");
   CheckWeight(options.ConcaveCreaseFactor, "ConcaveCreaseFactor");
   CheckWeight(options.MergeNeckRatio, "MergeNeckRatio");
+  CheckWeight(options.MergeBendRadius, "MergeBendRadius");
   CheckWeight(options.MergeConcavityThreshold, "MergeConcavityThreshold");
   if (options.BoundaryRefinementRings < 0 || options.BoundaryRefinementRings > 100)
   {
@@ -142,13 +143,14 @@ SegmentationResult SegmentMesh(const TriMeshTopology& topo, const Points& V,
   ReportProgress(progress, 0.9);
   // Steps 3-4 as a merge order, cut automatically or at the requested count.
   SegmentationResult result;
-  result.Merges = BuildMergeOrder(topo, V, fine, options, result.AutomaticMerges);
+  result.Merges = BuildMergeOrder(topo, V, fine, options, result.AutomaticMerges, SubRange(progress, 0.9, 0.97));
   result.Cost = std::move(assignment.Cost);
   result.Fine = fine;
   for (Index i : fine.SeedIndex)
   {
     result.FineSegmentSeed.push_back(i >= 0 ? seeds[i] : -1);
   }
+  ReportProgress(progress, 0.97);
   RecutSegmentation(topo, V, result, seeds, options);
   ReportProgress(progress, 1.0);
   return result;

@@ -12,6 +12,7 @@ set(meshseg_core_tests
   TestHeatGeodesic
   TestKnownParts
   TestPipeline
+  TestResolution
   TestSampleSeeds
   TestSeeds
   TestSegmentation

@@ -21,7 +21,10 @@
  *     boundary, the mesh edges between faces of the two: the
  *     length-weighted mean over those edges of the concave bend across the
  *     edge (the angle between the two sides' normals around it, when they
- *     fold towards each other; radians); plus NeckPenalty when the boundary
+ *     fold towards each other; radians; each side's normal averaged over
+ *     its faces around the edge and within
+ *     SegmentationOptions::MergeBendRadius of it, so that the bend of a
+ *     crease does not depend on the mesh's resolution); plus NeckPenalty when the boundary
  *     is a neck, shorter than MergeNeckRatio times the square root of the
  *     smaller segment's area (a limb on a narrow junction stays a part even
  *     where the junction is hardly concave, and merges last), unless the
@@ -74,14 +77,18 @@ constexpr double NeckSmoothBend = 0.15;
  * @param topo         the mesh topology.
  * @param V            the vertex positions.
  * @param fine         the fine segments (vertex and face labels, seeds).
- * @param options      MinimumSegmentAreaFraction, MergeNeckRatio and
- *                     MergeConcavityThreshold (the automatic cut) are used.
+ * @param options      MinimumSegmentAreaFraction, MergeNeckRatio,
+ *                     MergeBendRadius and MergeConcavityThreshold (the
+ *                     automatic cut) are used.
+ * @param progress     reported while the boundaries are measured (may be
+ *                     empty; returning false aborts, throwing Aborted).
  * @return the merges in order; Into and From are fine segment ids (the
  *         representative of each side when they merge), and AutomaticMerges
  *         the length of the automatic cut.
  */
 std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Points& V,
-  const SegmentLabels& fine, const SegmentationOptions& options, Index& automaticMerges);
+  const SegmentLabels& fine, const SegmentationOptions& options, Index& automaticMerges,
+  const ProgressCallback& progress = {});
 
 /**
  * The segmentation after the first `merges` merges of `order`: the fine

@@ -203,7 +203,8 @@ struct SegmentationOptions
    * a boundary is the length-weighted mean, over the mesh edges between the
    * two segments' faces, of the concave bend across the edge: the angle
    * between the area-weighted normals of either segment's faces around the
-   * edge, when the two sides fold towards each other, else 0 (radians).
+   * edge (and within MergeBendRadius of it), when the two sides fold
+   * towards each other, else 0 (radians).
    * Repeatedly, the pair with the smallest concavity is merged (the larger
    * segment keeps its seed) until the smallest reaches this threshold;
    * pairs joined by a neck (MergeNeckRatio) merge last. 0 disables it
@@ -223,6 +224,24 @@ struct SegmentationOptions
    * Documentation/PaperMapping.md).
    */
   double MergeNeckRatio = 1.8;
+  /**
+   * The reach of the bend across a boundary in the merging above, as a
+   * fraction of the square root of the connected component's area: each
+   * side's normal at a boundary edge is averaged over the side's faces
+   * around the edge and those within this distance of its midpoint
+   * (reached through faces of the side). 0: the faces around the edge only,
+   * whose reach shrinks with the edges, so that a crease that the fine
+   * boundary passes one row of faces away bends less on a finer mesh of the
+   * same shape, and real parts merge (the 114 benchmark models split 1-to-4
+   * twice: 1 - RI 0.212 against 0.117 at their own resolution). Default
+   * 0.01, about the benchmark models' median edge length (0.012 of the
+   * square root of their area), so that it acts little there: 1 - RI 0.118
+   * against 0.117 with 0 on the 114 models (Cup +0.023, Armadillo +0.013,
+   * Mech -0.022), and 0.151 against 0.212 on their 16-times-finer copies;
+   * 0.008 0.119 / 0.153, 0.015 0.126 / 0.142 (MeshSegEvaluatePSB
+   * --subdivide 2, see Documentation/PaperMapping.md). Must be >= 0.
+   */
+  double MergeBendRadius = 0.01;
   /**
    * Boundary refinement (BoundaryRefinement.h): each boundary between two
    * segments moves to the minimum cut, by length and concave crease, of
