@@ -621,6 +621,12 @@ TEST(Segmentation, InvalidInputThrows)
     o = SegmentationOptions();
     o.MergeNeckRatio = nan;
     EXPECT_THROW(SegmentMesh(*p.Topo, m.V, p.Curv, { 0 }, o), Error);
+    for (double bad : { -0.01, nan, std::numeric_limits<double>::infinity() })
+    {
+      o = SegmentationOptions();
+      o.MergeBendRadius = bad;
+      EXPECT_THROW(SegmentMesh(*p.Topo, m.V, p.Curv, { 0 }, o), Error) << bad;
+    }
   }
   for (int field = 0; field < 5; ++field)
   {

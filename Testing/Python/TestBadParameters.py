@@ -102,6 +102,9 @@ for name in ("segmentation", "guided"):
         (name, "MergeConcavityThreshold", NAN, "error:MergeConcavityThreshold"),
         (name, "MergeNeckRatio", NAN, "error:MergeNeckRatio"),
         (name, "MergeNeckRatio", -1.0, "clamp:0.0"),
+        (name, "MergeBendRadius", NAN, "error:MergeBendRadius"),
+        (name, "MergeBendRadius", -1.0, "clamp:0.0"),
+        (name, "MergeBendRadius", 5.0, "clamp:0.5"),
     ]
 cases += [
     ("curvatures", "NumberOfRings", 0, "clamp:1"),
