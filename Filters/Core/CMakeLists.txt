@@ -34,6 +34,7 @@ set(meshseg_core_sources
   SegmentationMetrics.cxx
   ShortestPaths.cxx
   Topology.cxx
+  UnionFind.cxx
   Version.cxx)
 
 add_library(MeshSegCore STATIC ${meshseg_core_sources})

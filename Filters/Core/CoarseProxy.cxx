@@ -3,7 +3,7 @@
 // transfer of proxy fields back to the mesh. See meshseg/CoarseProxy.h.
 #include "meshseg/CoarseProxy.h"
 
-#include "meshseg/DisjointSets.h"
+#include "meshseg/UnionFind.h"
 
 #include <algorithm>
 #include <array>
@@ -34,13 +34,13 @@ Index Cluster(const TriMeshTopology& topo, const Points& V, const Eigen::RowVect
     cell[v] = (static_cast<std::int64_t>(q[0]) << 42) | (static_cast<std::int64_t>(q[1]) << 21) |
       static_cast<std::int64_t>(q[2]);
   }
-  DisjointSets sets(nv);
+  UnionFind sets(nv);
   for (Index e = 0; e < topo.NumEdges(); ++e)
   {
     const auto& ab = topo.EdgeVertices(e);
     if (cell[ab[0]] == cell[ab[1]])
     {
-      sets.Join(ab[0], ab[1]);
+      sets.Unite(ab[0], ab[1]);
     }
   }
   cluster.assign(static_cast<std::size_t>(nv), -1);

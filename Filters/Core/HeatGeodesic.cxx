@@ -2,7 +2,7 @@
 #include "meshseg/HeatGeodesic.h"
 
 #include "meshseg/BlockLDLT.h"
-#include "meshseg/DisjointSets.h"
+#include "meshseg/UnionFind.h"
 #include "meshseg/LongEdgeRefinement.h"
 
 #include <algorithm>
@@ -117,7 +117,7 @@ std::vector<double> HeatGeodesicSolver::BuildFaceData(const IntrinsicTriangulati
   this->FaceCot.reserve(3 * static_cast<size_t>(nf));
   this->FaceInv2A.reserve(static_cast<size_t>(nf));
   std::vector<double> mass(static_cast<size_t>(nv), 0.0);
-  DisjointSets sets(nv);
+  UnionFind sets(nv);
   for (Index f = 0; f < nf; ++f)
   {
     const double l[3] = { tri.FaceEdgeLength(f, 0), tri.FaceEdgeLength(f, 1),
@@ -144,7 +144,7 @@ std::vector<double> HeatGeodesicSolver::BuildFaceData(const IntrinsicTriangulati
     // Components (roots: the smallest vertex of each).
     for (int c = 1; c < 3; ++c)
     {
-      sets.Join(v[0], v[c]);
+      sets.Unite(v[0], v[c]);
     }
   }
 

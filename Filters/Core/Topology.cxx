@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshseg/Topology.h"
 
-#include "meshseg/DisjointSets.h"
+#include "meshseg/UnionFind.h"
 
 #include <algorithm>
 #include <cmath>
@@ -233,27 +233,16 @@ void TriMeshTopology::TwoRing(Index v, std::vector<Index>& out) const
 
 void TriMeshTopology::BuildComponents(const Triangles& F)
 {
-  DisjointSets sets(NumV);
+  UnionFind sets(NumV);
   for (Index f = 0; f < NumF; ++f)
   {
     for (int k = 1; k < 3; ++k)
     {
-      sets.Join(F(f, 0), F(f, k));
+      sets.Unite(F(f, 0), F(f, k));
     }
   }
-  // Label components in the order of their smallest vertex id.
-  std::vector<Index> rootLabel(NumV, -1);
-  VertexComp.assign(NumV, -1);
-  NumComp = 0;
-  for (Index v = 0; v < NumV; ++v)
-  {
-    const Index r = sets.Find(v);
-    if (rootLabel[r] < 0)
-    {
-      rootLabel[r] = NumComp++;
-    }
-    VertexComp[v] = rootLabel[r];
-  }
+  // Components in the order of their smallest vertex id.
+  NumComp = NumberPieces(sets, NumV, VertexComp);
   FaceComp.resize(NumF);
   for (Index f = 0; f < NumF; ++f)
   {

@@ -3,38 +3,19 @@
  * @file RegionGraph.h
  * @brief Regions of a labelled mesh and their adjacency, for the clustering
  *        steps of the segmentation (Segmentation.h, steps 2-5): connected
- *        pieces of equal label (union-find), a region adjacency graph with
+ *        pieces of equal label (UnionFind.h), a region adjacency graph with
  *        boundary lengths and concavities, and the absorption of islands.
  */
 #ifndef meshseg_RegionGraph_h
 #define meshseg_RegionGraph_h
 
 #include "meshseg/Types.h"
+#include "meshseg/UnionFind.h"
 
 #include <vector>
 
 namespace meshseg
 {
-
-/// Union-find with path halving; the root of a union is the smaller root.
-class UnionFind
-{
-public:
-  explicit UnionFind(Index n);
-  Index Find(Index x);
-  /// Joins the sets of a and b; the root is the smaller of the two roots.
-  void Unite(Index a, Index b);
-
-private:
-  std::vector<Index> Parent;
-};
-
-/**
- * Numbers the sets of `uf` over elements 0..n-1 in the order of their
- * smallest element: piece[i] is the number of i's set.
- * @return the number of pieces.
- */
-Index NumberPieces(UnionFind& uf, Index n, std::vector<Index>& piece);
 
 /// One mesh edge (or a sum of them) between regions A and B, A != B.
 struct RegionBoundary
