@@ -11,11 +11,13 @@
 #include "meshseg/SegmentationMetrics.h"
 
 #include "meshsegbench/Data.h"
+#include "meshsegbench/Scores.h"
 
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -49,12 +51,9 @@ Scored Segment(const Mesh& m, const std::vector<std::vector<int>>& truths, doubl
   options.Segmentation.MergeBendRadius = bendRadius;
   const PipelineResult r = RunPipeline(m.V, m.F, options);
   const std::vector<int> labels(r.Segmentation.FaceLabels.begin(), r.Segmentation.FaceLabels.end());
-  double sum = 0.0;
-  for (const std::vector<int>& truth : truths)
-  {
-    sum += CompareSegmentations(m.V, m.F, labels, truth).RandIndexComplement;
-  }
-  return { r.Segmentation.NumberOfSegments, sum / static_cast<double>(truths.size()) };
+  const SegmentationEvaluator evaluator(m.V, m.F);
+  return { r.Segmentation.NumberOfSegments,
+    bench::ScoreAgainst(bench::CompareOn(evaluator), labels, truths).RandIndexComplement };
 }
 
 /// Each label repeated for the 16 children of its face (SubdivideMidpoint
@@ -77,28 +76,28 @@ struct Model
   std::vector<std::vector<int>> Truths, FineTruths;
 };
 
-/// The models of kModelIds found in the shared data folder.
+/// The models of kModelIds, when the shared data folder holds the benchmark.
 std::vector<Model> LoadModels()
 {
   const std::string data = SharedDataDir() + "/data/psb";
   std::vector<Model> models;
-  for (const char* id : kModelIds)
+  if (!std::ifstream(bench::ManifestPath(data)))
+  {
+    return models;
+  }
+  for (const bench::Model& entry : bench::ReadManifest(bench::ManifestPath(data)))
   {
     Model m;
-    m.Id = id;
-    if (!LoadOFF(bench::MeshPath(data, id), m.Coarse))
+    m.Id = entry.Id;
+    if (std::find(std::begin(kModelIds), std::end(kModelIds), entry.Id) == std::end(kModelIds) ||
+      !LoadOFF(bench::MeshPath(data, entry.Id), m.Coarse))
     {
       continue;
     }
-    for (int k = 0; std::ifstream(bench::HumanSegmentationPath(data, id, k)).good(); ++k)
+    m.Truths = bench::ReadHumanSegmentations(data, entry, m.Coarse.F.rows());
+    for (const std::vector<int>& truth : m.Truths)
     {
-      const std::string path = bench::HumanSegmentationPath(data, id, k);
-      m.Truths.push_back(bench::ReadSegFile(path, m.Coarse.F.rows()));
-      m.FineTruths.push_back(ForChildren(m.Truths.back()));
-    }
-    if (m.Truths.empty())
-    {
-      continue;
+      m.FineTruths.push_back(ForChildren(truth));
     }
     m.Fine = SubdivideMidpoint(SubdivideMidpoint(m.Coarse));
     models.push_back(std::move(m));
