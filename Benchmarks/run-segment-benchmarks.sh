@@ -87,7 +87,7 @@ PY
 import json, sys
 stats, variant, run, wall, kb = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]), int(sys.argv[5])
 s = json.load(open(stats))
-peaks = s.get("peak_mb", s.get("peak_mb_so_far", {}))
+peaks = s["peak_mb"]
 for stage, seconds in s["seconds"].items():
     if stage != "total":
         print("%d,%s,%s,%s,%g,%s" % (s["faces"], variant, run, stage, seconds, peaks.get(stage, "")))

@@ -27,7 +27,6 @@ double SecondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-
 } // namespace
 
 //------------------------------------------------------------------------------

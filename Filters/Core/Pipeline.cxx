@@ -28,7 +28,6 @@ double StageStart(std::size_t i)
   return i < std::size(kPipelineStages) ? kPipelineStages[i].ProgressStart : 1.0;
 }
 
-
 /// The given seeds in their order, repeats removed, with the role User.
 SeedResult GivenSeeds(const std::vector<Index>& ids, Index numVertices)
 {
