@@ -173,7 +173,8 @@ bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
       // boxes arbitrarily (Mech 0.089 -> 0.170 on the benchmark).
       const bool smoothConvex = l.Concavity <= 0.0 && l.Bend <= NeckSmoothBend * l.Length;
       const bool neck = l.Length < neckRatio * std::sqrt(smaller) && !smoothConvex;
-      const double value = l.Concavity / l.Length + (neck ? NeckPenalty : 0.0);
+      const bool contact = !neck && l.Length < ContactRatio * std::sqrt(smaller);
+      const double value = l.Concavity / l.Length + (neck ? NeckPenalty : 0.0) + (contact ? ContactPenalty : 0.0);
       const double key = bySize && componentArea[p] > 0.0 ? value * std::sqrt(smaller / componentArea[p]) : value;
       // Ties by region ids, not by the order of the links (which follows
       // the edge numbering, and so the vertex order of the faces).

@@ -282,21 +282,9 @@ TEST(KnownParts, SphereWithArmsCountsItsParts)
   }
 }
 
-// The bars of the quality issue that are not met yet (run them with
-// --gtest_also_run_disabled_tests): the cup automatically in 2 (today its
-// floor, a fan of long thin triangles, comes apart in pieces), and every
-// sphere with arms under 0.05 (5 arms: 0.077).
-
-TEST(KnownParts, DISABLED_CupAutomaticBodyAndHandle)
-{
-  Mesh m;
-  ASSERT_TRUE(LoadOFF(RepositoryDataFile("cup.off"), m));
-  const Scores s = Segment(m, TruthLabels(m, CupParts), 2, "cup");
-  EXPECT_EQ(s.AutomaticSegments, 2);
-  EXPECT_LE(s.Automatic, 0.05);
-}
-
-TEST(KnownParts, DISABLED_SphereWithArmsUnderBar)
+// Every sphere with arms under 0.05, automatically and with its count (5
+// arms: 0.077 before the contact rule of SegmentHierarchy.h, 0.034 with it).
+TEST(KnownParts, SphereWithArmsUnderBar)
 {
   for (int k : { 3, 5, 6 })
   {
@@ -305,4 +293,19 @@ TEST(KnownParts, DISABLED_SphereWithArmsUnderBar)
     EXPECT_LE(s.Automatic, 0.05) << k << " arms";
     EXPECT_LE(s.WithCount, 0.05) << k << " arms";
   }
+}
+
+// The bar of the quality issue that is not met yet (run it with
+// --gtest_also_run_disabled_tests): the cup automatically in 2. Today it
+// comes out in 7: its floor, a fan of long thin triangles, and the bottom of
+// its inner wall come apart in five pieces, whose boundaries cross the inner
+// wall, which is concave (the inside of a cylinder), so that they count as
+// necks and merge last.
+TEST(KnownParts, DISABLED_CupAutomaticBodyAndHandle)
+{
+  Mesh m;
+  ASSERT_TRUE(LoadOFF(RepositoryDataFile("cup.off"), m));
+  const Scores s = Segment(m, TruthLabels(m, CupParts), 2, "cup");
+  EXPECT_EQ(s.AutomaticSegments, 2);
+  EXPECT_LE(s.Automatic, 0.05);
 }

@@ -274,3 +274,44 @@ TEST(SegmentHierarchy, MoreSegmentsThanFineSegments)
   EXPECT_EQ(r.NumberOfSegments, fine); // as many as there are, no more
   EXPECT_EQ(r.MergesUsed, 0);
 }
+
+// A segment that only touches another (a contact: one mesh edge) joins the
+// neighbour it shares a boundary with first, even where every bend is zero
+// and the ids would favour the contact. On a flat 16 x 16 grid: A (id 0)
+// is the block of cells [8, 12) x [3, 7), P (id 1) the block [4, 8) x
+// [0, 4), so that they share the single edge x = 8, 3 <= y <= 4; B (id 2)
+// is the rest and surrounds both.
+TEST(SegmentHierarchy, ContactMergesAfterSharedBoundaries)
+{
+  const int n = 16;
+  const Mesh m = PlanarGrid(n, n, 1.0, 1.0);
+  const TriMeshTopology topo(m.V, m.F);
+  SegmentLabels fine;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const Index label = (i >= 8 && i < 12 && j >= 3 && j < 7) ? 0 : (i >= 4 && i < 8 && j < 4) ? 1 : 2;
+      fine.FaceLabels.push_back(label); // PlanarGrid: two triangles per cell, row by row
+      fine.FaceLabels.push_back(label);
+    }
+  }
+  fine.VertexLabels.assign(static_cast<std::size_t>(m.V.rows()), -1);
+  for (Index f = 0; f < m.F.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      Index& v = fine.VertexLabels[m.F(f, k)];
+      v = v < 0 ? fine.FaceLabels[f] : std::min(v, fine.FaceLabels[f]);
+    }
+  }
+  fine.SeedIndex = { 0, 1, 2 };
+  Index automatic = -1;
+  const std::vector<SegmentMerge> order = BuildMergeOrder(topo, m.V, fine, SegmentationOptions(), automatic);
+  ASSERT_EQ(order.size(), 2u);
+  // First A or P joins B; A and P never merge with each other alone.
+  EXPECT_EQ(order[0].Into, 2);
+  EXPECT_NE(order[0].From, 2);
+  EXPECT_EQ(order[0].Score, 0.0);
+  EXPECT_EQ(order[1].Into, 2);
+}

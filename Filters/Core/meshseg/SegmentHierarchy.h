@@ -30,6 +30,9 @@
  *     where the junction is hardly concave, and merges last), unless the
  *     surface is smooth and convex across it (no concave edge, mean bend
  *     at most NeckSmoothBend: two patches of one round body are no parts);
+ *     plus ContactPenalty when such a smooth boundary is a mere contact,
+ *     shorter than ContactRatio times the square root of the smaller
+ *     segment's area;
  *  3. past the automatic cut (the first pair whose score reaches
  *     MergeConcavityThreshold), the pair of least score times the square
  *     root of the smaller segment's share of its component's area: for
@@ -70,6 +73,25 @@ constexpr double NeckPenalty = 4.0;
  * test costs 0.02.
  */
 constexpr double NeckSmoothBend = 0.15;
+
+/**
+ * A boundary that is no neck (smooth and convex, see NeckSmoothBend) but
+ * shorter than ContactRatio times the square root of the smaller segment's
+ * area is a contact, a few edges where two segments touch, and its score
+ * is its concavity plus ContactPenalty (radians): the bend of a few edges
+ * says little, so a segment joins the neighbour it shares a boundary with
+ * before one it only touches. Without it, a patch of a body that touched an
+ * arm at two edges of no bend went to the arm, whose ids came first (a
+ * sphere with 5 arms: 1 - RI 0.077, with it 0.034). On the 114 benchmark
+ * models (MeshSegEvaluatePSB), against no contact rule: 0.1155 against
+ * 0.1175 automatically, 0.1116 against 0.1154 with the humans' counts
+ * (Airplane -0.009, Plier -0.021, Fish -0.009; no category worse by more
+ * than 0.003). Ratios 0.15-0.5 and penalties 0.01-0.03 measure within
+ * 0.001 of that except on one bearing, which breaks at 0.15-0.2 and at
+ * 0.5; penalties of 0.04 and more break an airplane.
+ */
+constexpr double ContactRatio = 0.3;
+constexpr double ContactPenalty = 0.02;
 
 /**
  * Builds the merge order of the fine segments `fine` (LabelFaces' result;

@@ -278,7 +278,8 @@ struct SegmentMerge
   Index Into = -1;
   Index From = -1;
   /// -1 for a small segment; else the concavity of the shared boundary
-  /// (radians), plus NeckPenalty for a neck.
+  /// (radians), plus NeckPenalty for a neck or ContactPenalty for a
+  /// contact (SegmentHierarchy.h).
   double Score = 0.0;
 };
 
