@@ -14,7 +14,8 @@
 // SPEC is "base[,key=value]...", base = default | paper, keys:
 //   path=sp|cw  length=printed|scaled  convexity=mean|si|dihedral
 //   w1c= w2c= (convex weights) w1v= w2v= (concave weights) w3=
-//   minarea= merge= neck= crease= bendr= (MergeBendRadius)  rings=N (BoundaryRefinementRings)
+//   minarea= merge= neck= crease= bendr= (MergeBendRadius) hollow= (MergeHollowConvexity)
+//   rings=N (BoundaryRefinementRings)
 //   samples=N  the paper's seeds and the first N sample seeds of the
 //              pipeline's (paper: 0; a prefix of the farthest-point order,
 //              exact on one-component meshes)
@@ -127,8 +128,10 @@ Config ParseConfig(const std::string& spec)
     {
       double* fields[] = { &o.ConvexLengthWeight, &o.ConvexAngleWeight, &o.ConcaveLengthWeight,
         &o.ConcaveAngleWeight, &o.CurvatureWeight, &o.MinimumSegmentAreaFraction,
-        &o.ConcaveCreaseFactor, &o.MergeNeckRatio, &o.MergeConcavityThreshold, &o.MergeBendRadius };
-      const char* keys[] = { "w1c", "w2c", "w1v", "w2v", "w3", "minarea", "crease", "neck", "merge", "bendr" };
+        &o.ConcaveCreaseFactor, &o.MergeNeckRatio, &o.MergeConcavityThreshold, &o.MergeBendRadius,
+        &o.MergeHollowConvexity };
+      const char* keys[] = { "w1c", "w2c", "w1v", "w2v", "w3", "minarea", "crease", "neck", "merge", "bendr",
+        "hollow" };
       const auto it = std::find(std::begin(keys), std::end(keys), k);
       if (it == std::end(keys))
       {

@@ -81,12 +81,20 @@ for name, group in (("ids 1-2", first), ("ids 5-8", rest)):
         anchor("humans_RI", group)))
 
 def cd(run, ids):
-    return mean(float(by_id[run][i]["CD"]) for i in ids if i in by_id[run])
+    # CD is undefined for a model left in one segment (it has no boundary):
+    # the tool writes an empty field, and the mean is over the others.
+    return mean(float(by_id[run][i]["CD"]) for i in ids if i in by_id[run] and by_id[run][i]["CD"] != "")
+
+
+def cd_undefined(run, ids):
+    return sum(1 for i in ids if i in by_id[run] and by_id[run][i]["CD"] == "")
 
 
 out.append("")
-out.append("Cut discrepancy (CD), mean over the models: auto %.3f, k by model %.3f, paper literal %.3f; "
+out.append("Cut discrepancy (CD), mean over the models where it is defined (not for a model left in one "
+           "segment: auto %d, k by model %d, paper literal %d): auto %.3f, k by model %.3f, paper literal %.3f; "
            "wrong segment count with k by model (more components than k aside): %d of %d." % (
+               cd_undefined("auto", ids), cd_undefined("by-model", ids), cd_undefined("paper", ids),
                cd("auto", ids), cd("by-model", ids), cd("paper", ids),
                sum(1 for i in ids if by_id["by-model"][i]["segments"] != by_id["by-model"][i]["segments_by_model"]
                    and int(by_id["by-model"][i]["segments"]) < int(by_id["by-model"][i]["segments_by_model"])),

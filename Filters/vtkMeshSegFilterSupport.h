@@ -126,6 +126,7 @@ meshseg::SegmentationOptions SegmentationOptionsOf(Filter* f)
   o.MergeConcavityThreshold = f->GetMergeConcavityThreshold();
   o.MergeNeckRatio = f->GetMergeNeckRatio();
   o.MergeBendRadius = f->GetMergeBendRadius();
+  o.MergeHollowConvexity = f->GetMergeHollowConvexity();
   o.BoundaryRefinementRings = f->GetBoundaryRefinementRings();
   o.NumberOfSegments = f->GetNumberOfSegments();
   return o;
@@ -147,6 +148,7 @@ void SetSegmentationOptions(Filter* f, const meshseg::SegmentationOptions& o)
   f->SetMergeConcavityThreshold(o.MergeConcavityThreshold);
   f->SetMergeNeckRatio(o.MergeNeckRatio);
   f->SetMergeBendRadius(o.MergeBendRadius);
+  f->SetMergeHollowConvexity(o.MergeHollowConvexity);
   f->SetBoundaryRefinementRings(o.BoundaryRefinementRings);
   f->SetNumberOfSegments(o.NumberOfSegments);
 }
@@ -169,6 +171,7 @@ void PrintSegmentationOptions(Filter* f, ostream& os, vtkIndent indent)
   os << indent << "MergeConcavityThreshold: " << f->GetMergeConcavityThreshold() << "\n";
   os << indent << "MergeNeckRatio: " << f->GetMergeNeckRatio() << "\n";
   os << indent << "MergeBendRadius: " << f->GetMergeBendRadius() << "\n";
+  os << indent << "MergeHollowConvexity: " << f->GetMergeHollowConvexity() << "\n";
   os << indent << "BoundaryRefinementRings: " << f->GetBoundaryRefinementRings() << "\n";
   os << indent << "NumberOfSegments: " << f->GetNumberOfSegments() << "\n";
 }

@@ -186,6 +186,19 @@ public:
 
   ///@{
   /**
+   * At the automatic cut of that merge, a segment that curves outward less
+   * than this times the square root of its area (its convex bend: length
+   * times dihedral angle over its convex inner edges) is hollow, no part (a
+   * cup's floor, a pocket's bottom), and joins its least concave neighbour
+   * first (0: off; up to 100). Meaning and default:
+   * meshseg::SegmentationOptions::MergeHollowConvexity.
+   */
+  vtkSetClampMacro(MergeHollowConvexity, double, 0.0, 100.0);
+  vtkGetMacro(MergeHollowConvexity, double);
+  ///@}
+
+  ///@{
+  /**
    * Beyond the paper: each boundary between two segments moves to the
    * minimum cut (short, along concave creases) of the faces within this
    * many face rings of it; 0 off, up to 100, default 4. Meaning:
@@ -291,6 +304,7 @@ protected:
   double MergeConcavityThreshold = 0.0;
   double MergeNeckRatio = 0.0;
   double MergeBendRadius = 0.0;
+  double MergeHollowConvexity = 0.0;
   int BoundaryRefinementRings = 0;
   int NumberOfSegments = 0;
 

@@ -508,6 +508,11 @@
         <DoubleRangeDomain name="range" min="0" max="0.5" />
         <Documentation>Beyond the paper: how far from a boundary its bend is measured for that merge, as a fraction of sqrt(component area), so that a crease bends alike on a coarse and a fine mesh (0: the faces around each boundary edge).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MergeHollowConvexity" label="Merge Hollow Convexity" command="SetMergeHollowConvexity"
+                            number_of_elements="1" default_values="1.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>Beyond the paper: at the automatic cut, a segment that curves outward less than this times sqrt(its area) is hollow, no part (a cup's floor, a pocket's bottom), and joins its least concave neighbour first (0: off).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryRefinementRings" label="Boundary Refinement Rings" command="SetBoundaryRefinementRings"
                          number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100" />
@@ -534,6 +539,7 @@
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
         <Property name="MergeBendRadius" />
+        <Property name="MergeHollowConvexity" />
         <Property name="BoundaryRefinementRings" />
         <Property name="ConcaveCreaseFactor" />
       </PropertyGroup>
@@ -758,6 +764,11 @@
         <DoubleRangeDomain name="range" min="0" max="0.5" />
         <Documentation>Beyond the paper: how far from a boundary its bend is measured for that merge, as a fraction of sqrt(component area), so that a crease bends alike on a coarse and a fine mesh (0: the faces around each boundary edge).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MergeHollowConvexity" label="Merge Hollow Convexity" command="SetMergeHollowConvexity"
+                            number_of_elements="1" default_values="1.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>Beyond the paper: at the automatic cut, a segment that curves outward less than this times sqrt(its area) is hollow, no part (a cup's floor, a pocket's bottom), and joins its least concave neighbour first (0: off).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryRefinementRings" label="Boundary Refinement Rings" command="SetBoundaryRefinementRings"
                          number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100" />
@@ -809,6 +820,7 @@
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
         <Property name="MergeBendRadius" />
+        <Property name="MergeHollowConvexity" />
         <Property name="BoundaryRefinementRings" />
         <Property name="ConcaveCreaseFactor" />
       </PropertyGroup>

@@ -106,8 +106,11 @@ double BendAcross(const TriMeshTopology& topo, const Points& centroids, const st
 /// faces of two segments: its length, length times its concave bend and
 /// length times its bend either way (BendAcross, over the faces within
 /// `radiusFraction` times the square root of the segments' component area).
+/// `convexBend` gets, per fine segment, the sum over its inner mesh edges
+/// that are convex of length times the dihedral angle.
 std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Points& V, const SegmentLabels& fine,
-  const std::vector<double>& componentArea, double radiusFraction, const ProgressCallback& progress)
+  const std::vector<double>& componentArea, double radiusFraction, const ProgressCallback& progress,
+  std::vector<double>& convexBend)
 {
   const Triangles& F = topo.OrientedFaces();
   Points centroids(topo.NumFaces(), 3);
@@ -126,6 +129,15 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
       ReportProgress(progress, static_cast<double>(e) / static_cast<double>(topo.NumEdges()));
     }
     const IndexRange ef = topo.EdgeFaces(e);
+    if (ef.size() == 2 && fine.FaceLabels[ef[0]] == fine.FaceLabels[ef[1]])
+    {
+      const Eigen::RowVector3d nf = topo.FaceNormals().row(ef[0]), ng = topo.FaceNormals().row(ef[1]);
+      // Convex when the normals turn away from each other, as in BendAcross.
+      if ((ng - nf).dot(centroids.row(ef[1]) - centroids.row(ef[0])) >= 0.0)
+      {
+        convexBend[fine.FaceLabels[ef[0]]] += topo.EdgeLength(e) * std::acos(std::clamp(nf.dot(ng), -1.0, 1.0));
+      }
+    }
     for (Index k = 1; k < ef.size(); ++k)
     {
       const Index a = fine.FaceLabels[ef[0]], b = fine.FaceLabels[ef[k]];
@@ -190,6 +202,42 @@ bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
   return a >= 0;
 }
 
+/**
+ * The smallest segment that is hollow (see
+ * SegmentationOptions::MergeHollowConvexity: its convex bend at most
+ * `factor` times the square root of its area) and has a neighbour, and that
+ * neighbour: the one across the least concave boundary (ties: smaller id);
+ * false when there is none (or `factor` is 0).
+ */
+bool HollowSegment(RegionGraph& graph, const std::vector<double>& area, const std::vector<double>& convexBend,
+  double factor, Index& hollow, Index& neighbour, double& concavity)
+{
+  hollow = -1;
+  for (Index p = 0; factor > 0.0 && p < static_cast<Index>(area.size()); ++p)
+  {
+    if (graph.Find(p) == p && !graph.Neighbours(p).empty() && convexBend[p] <= factor * std::sqrt(area[p]) &&
+      (hollow < 0 || area[p] < area[hollow]))
+    {
+      hollow = p;
+    }
+  }
+  if (hollow < 0)
+  {
+    return false;
+  }
+  neighbour = -1;
+  for (const RegionGraph::Link& l : graph.Neighbours(hollow))
+  {
+    const double c = l.Length > 0.0 ? l.Concavity / l.Length : 0.0;
+    if (neighbour < 0 || c < concavity || (c == concavity && l.To < neighbour))
+    {
+      neighbour = l.To;
+      concavity = c;
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Points& V,
@@ -206,8 +254,9 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
     threshold[p] = options.MinimumSegmentAreaFraction * segmentComponentArea[p];
   }
   RegionGraph graph(n);
+  std::vector<double> convexBend(static_cast<std::size_t>(n), 0.0);
   std::vector<RegionBoundary> boundaries =
-    FineBoundaries(topo, V, fine, segmentComponentArea, options.MergeBendRadius, progress);
+    FineBoundaries(topo, V, fine, segmentComponentArea, options.MergeBendRadius, progress, convexBend);
   graph.Build(boundaries);
 
   std::vector<SegmentMerge> order;
@@ -232,8 +281,14 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
       }
       if (!pastAutomatic && !(score < options.MergeConcavityThreshold))
       {
-        automaticMerges = static_cast<Index>(order.size());
-        LeastScorePair(graph, area, segmentComponentArea, options.MergeNeckRatio, true, a, b, score);
+        // At the automatic cut, hollow segments are no parts: they join
+        // their neighbours first (see the header), unless merging is off.
+        const double hollow = options.MergeConcavityThreshold > 0.0 ? options.MergeHollowConvexity : 0.0;
+        if (!HollowSegment(graph, area, convexBend, hollow, a, b, score))
+        {
+          automaticMerges = static_cast<Index>(order.size());
+          LeastScorePair(graph, area, segmentComponentArea, options.MergeNeckRatio, true, a, b, score);
+        }
       }
       // The larger segment absorbs the smaller (ties: the smaller id stays).
       if (area[b] > area[a])
@@ -241,6 +296,14 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
         std::swap(a, b);
       }
       m = { a, b, score };
+    }
+    convexBend[m.Into] += convexBend[m.From];
+    for (const RegionGraph::Link& l : graph.Neighbours(m.From))
+    {
+      if (l.To == m.Into)
+      {
+        convexBend[m.Into] += std::max(0.0, l.Bend - l.Concavity); // the convex part of their boundary
+      }
     }
     graph.Merge(m.From, m.Into);
     area[m.Into] += area[m.From];

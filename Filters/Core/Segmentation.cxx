@@ -29,6 +29,7 @@ SegmentationOptions SegmentationOptions::PaperLiteral()
   o.CurvatureWeight = 0.01;
   o.ConcaveCreaseFactor = 0.0;
   o.MergeConcavityThreshold = 0.0;
+  o.MergeHollowConvexity = 0.0;
   o.BoundaryRefinementRings = 0;
   return o;
 }
@@ -98,6 +99,7 @@ void CheckInput(const TriMeshTopology& topo, const Points& V, const CurvatureRes
   CheckWeight(options.ConcaveCreaseFactor, "ConcaveCreaseFactor");
   CheckWeight(options.MergeNeckRatio, "MergeNeckRatio");
   CheckWeight(options.MergeBendRadius, "MergeBendRadius");
+  CheckWeight(options.MergeHollowConvexity, "MergeHollowConvexity");
   CheckWeight(options.MergeConcavityThreshold, "MergeConcavityThreshold");
   if (options.BoundaryRefinementRings < 0 || options.BoundaryRefinementRings > 100)
   {

@@ -295,17 +295,21 @@ TEST(KnownParts, SphereWithArmsUnderBar)
   }
 }
 
-// The bar of the quality issue that is not met yet (run it with
-// --gtest_also_run_disabled_tests): the cup automatically in 2. Today it
-// comes out in 7: its floor, a fan of long thin triangles, and the bottom of
-// its inner wall come apart in five pieces, whose boundaries cross the inner
-// wall, which is concave (the inside of a cylinder), so that they count as
-// necks and merge last.
-TEST(KnownParts, DISABLED_CupAutomaticBodyAndHandle)
+// The cup automatically in its body and handle. Its floor is bounded by a
+// concave crease but does not stand out (SegmentationOptions::
+// MergeHollowConvexity); without the hollow rule it is a segment of its own,
+// or comes apart in pieces (a fan of long thin triangles whose pieces'
+// boundaries climb the concave inner wall).
+TEST(KnownParts, CupAutomaticBodyAndHandle)
 {
   Mesh m;
   ASSERT_TRUE(LoadOFF(RepositoryDataFile("cup.off"), m));
   const Scores s = Segment(m, TruthLabels(m, CupParts), 2, "cup");
   EXPECT_EQ(s.AutomaticSegments, 2);
+  EXPECT_TRUE(s.AutomaticDistinct);
   EXPECT_LE(s.Automatic, 0.05);
+  PipelineOptions off;
+  off.Segmentation.MergeHollowConvexity = 0.0;
+  const PipelineResult r = RunPipeline(m.V, m.F, off);
+  EXPECT_GT(r.Segmentation.NumberOfSegments, 2);
 }

@@ -627,6 +627,12 @@ TEST(Segmentation, InvalidInputThrows)
       o.MergeBendRadius = bad;
       EXPECT_THROW(SegmentMesh(*p.Topo, m.V, p.Curv, { 0 }, o), Error) << bad;
     }
+    for (double bad : { -0.01, nan, std::numeric_limits<double>::infinity() })
+    {
+      o = SegmentationOptions();
+      o.MergeHollowConvexity = bad;
+      EXPECT_THROW(SegmentMesh(*p.Topo, m.V, p.Curv, { 0 }, o), Error) << bad;
+    }
   }
   for (int field = 0; field < 5; ++field)
   {

@@ -105,6 +105,9 @@ for name in ("segmentation", "guided"):
         (name, "MergeBendRadius", NAN, "error:MergeBendRadius"),
         (name, "MergeBendRadius", -1.0, "clamp:0.0"),
         (name, "MergeBendRadius", 5.0, "clamp:0.5"),
+        (name, "MergeHollowConvexity", NAN, "error:MergeHollowConvexity"),
+        (name, "MergeHollowConvexity", -1.0, "clamp:0.0"),
+        (name, "MergeHollowConvexity", 1e9, "clamp:100.0"),
     ]
 cases += [
     ("curvatures", "NumberOfRings", 0, "clamp:1"),

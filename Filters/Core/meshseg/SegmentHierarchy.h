@@ -33,8 +33,14 @@
  *     plus ContactPenalty when such a smooth boundary is a mere contact,
  *     shorter than ContactRatio times the square root of the smaller
  *     segment's area;
- *  3. past the automatic cut (the first pair whose score reaches
- *     MergeConcavityThreshold), the pair of least score times the square
+ *  3. at the automatic cut (the first pair whose score reaches
+ *     MergeConcavityThreshold), hollow segments first
+ *     (SegmentationOptions::MergeHollowConvexity: a segment that curves
+ *     outward too little to stand out, a cup's floor), smallest first, each
+ *     into the neighbour across its least concave boundary (their score:
+ *     that boundary's concavity, which may exceed the threshold); the
+ *     automatic cut is where none is left;
+ *  4. past the automatic cut, the pair of least score times the square
  *     root of the smaller segment's share of its component's area: for
  *     fewer segments than the automatic count, small parts join their
  *     neighbours before large ones do (measured on the benchmark with the

@@ -243,6 +243,25 @@ struct SegmentationOptions
    */
   double MergeBendRadius = 0.01;
   /**
+   * Beyond the paper: a segment that does not stand out of the surface is
+   * no part. At the automatic cut of the merging above, a segment whose
+   * convex bend (the sum over its inner mesh edges that are convex of
+   * length times dihedral angle, a measure of how much it curves outward)
+   * is at most this times the square root of its area is hollow: the floor
+   * of a cup, the bottom of a pocket, a dent. Each hollow segment, smallest
+   * first, joins the neighbour across its least concave boundary before the
+   * cut is made, however concave that boundary (then the merging goes on).
+   * For scale: a tube as long as its radius bends 2.5 times the root of its
+   * area, a spherical cap of half-angle 24 degrees 1.5 times. Default 1.5:
+   * on the 114 benchmark models 1 - RI 0.111 against 0.116 with 0 (off;
+   * Cup 0.114 -> 0.066, Chair -0.012, Table -0.009, Glasses -0.009; Mech
+   * +0.004, Bird +0.003), cut discrepancy 0.285 against 0.377; 0.5 0.113,
+   * 1 0.113, 2 and 3 0.111 (MeshSegEvaluatePSB, key hollow=). The
+   * bundled cup comes out as body and handle (its floor was a segment).
+   * No effect when MergeConcavityThreshold is 0 (no merging). Must be >= 0.
+   */
+  double MergeHollowConvexity = 1.5;
+  /**
    * Boundary refinement (BoundaryRefinement.h): each boundary between two
    * segments moves to the minimum cut, by length and concave crease, of
    * the faces within this many face rings of it. 0 disables it (paper);
