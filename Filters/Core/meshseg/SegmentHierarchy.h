@@ -8,8 +8,9 @@
  *        until each connected component is one segment. Cutting the order
  *        after m merges gives the segmentation into (fine count - m)
  *        segments, each the union of its fine segments: the automatic cut
- *        stops at the first merge whose score reaches the threshold, an
- *        exact count of segments cuts where that many remain.
+ *        stops at the first merge whose score reaches the threshold (once
+ *        no hollow segment is left, step 3), an exact count of segments
+ *        cuts where that many remain.
  *
  * The order (deterministic, ties by region id):
  *  1. small segments first: while some segment's area is below
@@ -38,8 +39,9 @@
  *     (SegmentationOptions::MergeHollowConvexity: a segment that curves
  *     outward too little to stand out, a cup's floor), smallest first, each
  *     into the neighbour across its least concave boundary (their score:
- *     that boundary's concavity, which may exceed the threshold); the
- *     automatic cut is where none is left;
+ *     that boundary's concavity, which may exceed the threshold); then
+ *     step 2 goes on, and the automatic cut is at the first pair reaching
+ *     the threshold when no hollow segment is left;
  *  4. past the automatic cut, the pair of least score times the square
  *     root of the smaller segment's share of its component's area: for
  *     fewer segments than the automatic count, small parts join their
