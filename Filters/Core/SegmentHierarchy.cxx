@@ -213,7 +213,11 @@ bool HollowSegment(RegionGraph& graph, const std::vector<double>& area, const st
   double factor, Index& hollow, Index& neighbour, double& concavity)
 {
   hollow = -1;
-  for (Index p = 0; factor > 0.0 && p < static_cast<Index>(area.size()); ++p)
+  if (!(factor > 0.0))
+  {
+    return false;
+  }
+  for (Index p = 0; p < static_cast<Index>(area.size()); ++p)
   {
     if (graph.Find(p) == p && !graph.Neighbours(p).empty() && convexBend[p] <= factor * std::sqrt(area[p]) &&
       (hollow < 0 || area[p] < area[hollow]))

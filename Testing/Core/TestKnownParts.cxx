@@ -258,20 +258,10 @@ TEST(KnownParts, ManyPieceCharacterKeepsItsBodyParts)
   EXPECT_EQ(r.Seeds.Seeds.size(), alone.Seeds.Seeds.size() + 30);
 }
 
-// What holds for the others today: the cup asked for 2 is body and handle,
-// and a sphere with k arms comes out in its k + 1 parts without being told
-// k.
-
-TEST(KnownParts, CupWithCountIsBodyAndHandle)
-{
-  Mesh m;
-  ASSERT_TRUE(LoadOFF(RepositoryDataFile("cup.off"), m));
-  const Scores s = Segment(m, TruthLabels(m, CupParts), 2, "cup");
-  EXPECT_TRUE(s.WithCountDistinct);
-  EXPECT_LE(s.WithCount, 0.05);
-}
-
-TEST(KnownParts, SphereWithArmsCountsItsParts)
+// A sphere with k arms comes out in its k + 1 parts without being told k,
+// each under 0.05, automatically and with its count (5 arms: 0.077 before
+// the contact rule of SegmentHierarchy.h, 0.034 with it).
+TEST(KnownParts, SphereWithArmsUnderBar)
 {
   for (int k : { 3, 5, 6 })
   {
@@ -279,28 +269,17 @@ TEST(KnownParts, SphereWithArmsCountsItsParts)
     const Scores s = Segment(a.M, SphereWithArmsTruth(a), k + 1, "sphere with " + std::to_string(k) + " arms");
     EXPECT_EQ(s.AutomaticSegments, k + 1) << k << " arms";
     EXPECT_TRUE(s.AutomaticDistinct) << k << " arms";
-  }
-}
-
-// Every sphere with arms under 0.05, automatically and with its count (5
-// arms: 0.077 before the contact rule of SegmentHierarchy.h, 0.034 with it).
-TEST(KnownParts, SphereWithArmsUnderBar)
-{
-  for (int k : { 3, 5, 6 })
-  {
-    const ArmShape a = SphereWithArms(k, 4);
-    const Scores s = Segment(a.M, SphereWithArmsTruth(a), k + 1, "sphere with " + std::to_string(k) + " arms");
     EXPECT_LE(s.Automatic, 0.05) << k << " arms";
     EXPECT_LE(s.WithCount, 0.05) << k << " arms";
   }
 }
 
-// The cup automatically in its body and handle. Its floor is bounded by a
-// concave crease but does not stand out (SegmentationOptions::
-// MergeHollowConvexity); without the hollow rule it is a segment of its own,
-// or comes apart in pieces (a fan of long thin triangles whose pieces'
-// boundaries climb the concave inner wall).
-TEST(KnownParts, CupAutomaticBodyAndHandle)
+// The cup in its body and handle, automatically and asked for 2. Its floor
+// is bounded by a concave crease but does not stand out
+// (SegmentationOptions::MergeHollowConvexity); without the hollow rule it is
+// a segment of its own, or comes apart in pieces (a fan of long thin
+// triangles whose pieces' boundaries climb the concave inner wall).
+TEST(KnownParts, CupIsBodyAndHandle)
 {
   Mesh m;
   ASSERT_TRUE(LoadOFF(RepositoryDataFile("cup.off"), m));
@@ -308,6 +287,8 @@ TEST(KnownParts, CupAutomaticBodyAndHandle)
   EXPECT_EQ(s.AutomaticSegments, 2);
   EXPECT_TRUE(s.AutomaticDistinct);
   EXPECT_LE(s.Automatic, 0.05);
+  EXPECT_TRUE(s.WithCountDistinct);
+  EXPECT_LE(s.WithCount, 0.05);
   PipelineOptions off;
   off.Segmentation.MergeHollowConvexity = 0.0;
   const PipelineResult r = RunPipeline(m.V, m.F, off);
