@@ -289,10 +289,11 @@ if (MESHSEG_HAVE_PARAVIEW)
 endif ()
 
 if (NOT MESHSEG_ENABLE_FUZZING)
-  # The benchmark library (manifest, .seg files, scoring) serves the tool,
-  # the measurement programs and the tests.
-  add_subdirectory(Benchmarks/Library)
   add_subdirectory(Apps)
+endif ()
+if ((BUILD_TESTING OR MESHSEG_BUILD_BENCHMARKS) AND NOT MESHSEG_ENABLE_FUZZING)
+  # What the tests and the benchmarks share (and the product does not).
+  add_subdirectory(Support)
 endif ()
 if (MESHSEG_ENABLE_FUZZING OR BUILD_TESTING)
   # The fuzzers (fuzzing build) or their corpus replay tests (other builds).

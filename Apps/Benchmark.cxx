@@ -31,8 +31,8 @@
 #include "vtkMeshSegPointGuidedSegmentation.h"
 #include "vtkMeshSegSegmentationMetrics.h"
 
-#include "meshsegbench/Data.h"
-#include "meshsegbench/Scores.h"
+#include "meshseg/BenchmarkData.h"
+#include "meshseg/BenchmarkScores.h"
 
 #include "vtkCellData.h"
 #include "vtkImageData.h"

@@ -3,7 +3,7 @@
 
 #include "Render.h"
 
-#include "meshsegbench/Scores.h"
+#include "meshseg/BenchmarkScores.h"
 
 #include "vtkAxis.h"
 #include "vtkChartLegend.h"

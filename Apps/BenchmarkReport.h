@@ -7,7 +7,7 @@
 
 #include "Commands.h"
 
-#include "meshsegbench/Data.h"
+#include "meshseg/BenchmarkData.h"
 #include "meshseg/SegmentationMetrics.h"
 
 #include "vtkSmartPointer.h"

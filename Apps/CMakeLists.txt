@@ -19,7 +19,6 @@ target_link_libraries(meshseg PRIVATE
   X11::X11
   MeshSeg::Filters
   MeshSegCore
-  MeshSegBenchmarkLibrary
   VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML
   VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::RenderingFreeType VTK::ChartsCore VTK::CommonColor VTK::ViewsContext2D VTK::RenderingContext2D

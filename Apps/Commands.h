@@ -5,7 +5,7 @@
 
 #include "CommandLine.h"
 
-#include "meshsegbench/Scores.h"
+#include "meshseg/BenchmarkScores.h"
 
 #include "vtkType.h"
 

@@ -12,8 +12,8 @@
 
 #include "vtkMeshSegSegmentationMetrics.h"
 
-#include "meshsegbench/Data.h"
-#include "meshsegbench/Scores.h"
+#include "meshseg/BenchmarkData.h"
+#include "meshseg/BenchmarkScores.h"
 
 #include "vtkIntArray.h"
 #include "vtkNew.h"

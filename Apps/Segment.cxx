@@ -12,7 +12,7 @@
 
 #include "vtkMeshSegPointGuidedSegmentation.h"
 
-#include "meshsegbench/Data.h"
+#include "meshseg/BenchmarkData.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"

@@ -3,7 +3,7 @@
 //
 // Meshes: PSB 241 (bird, 6952 faces) and PSB 341 (bearing, 3322 faces) from
 // $MESHSEG_SHARED_DIR/data/psb/off (default ../shared), refined by 1-to-4
-// midpoint subdivision (TestMeshes.h; the product benchmark will use
+// midpoint subdivision (meshseg/testing/Meshes.h; the product benchmark will use
 // vtkLoopSubdivisionFilter later):
 //   0: bird      6952 faces      1: bearing  x16 =  53152 faces
 //   2: bird x16 111232 faces     3: bearing  x64 = 212608 faces
@@ -25,7 +25,7 @@
 #define BENCH_HAVE_HEAT 1
 #endif
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <benchmark/benchmark.h>
 

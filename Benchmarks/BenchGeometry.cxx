@@ -27,12 +27,12 @@
 #include "meshseg/ExactGeodesic.h"
 #include "meshseg/HeatGeodesic.h"
 #include "meshseg/Topology.h"
+#include "meshseg/testing/Data.h"
 
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
 
-#include <cstdlib>
 #include <limits>
 #include <map>
 #include <memory>
@@ -47,20 +47,6 @@ struct Mesh
   meshseg::Triangles F;
 };
 
-std::string SharedDir()
-{
-  const char* env = std::getenv("MESHSEG_SHARED_DIR");
-  if (env)
-  {
-    return env;
-  }
-#ifdef MESHSEG_SOURCE_DIR
-  return std::string(MESHSEG_SOURCE_DIR) + "/../shared";
-#else
-  return "../shared";
-#endif
-}
-
 /// PSB mesh `id` after `levels` Loop subdivisions (cached), or nullptr.
 const Mesh* GetMesh(int id, int levels)
 {
@@ -71,7 +57,7 @@ const Mesh* GetMesh(int id, int levels)
     return slot.get();
   }
   vtkNew<vtkMeshSegOFFReader> reader;
-  const std::string path = SharedDir() + "/data/psb/off/" + std::to_string(id) + ".off";
+  const std::string path = meshseg::testing::SharedDataDir() + "/data/psb/off/" + std::to_string(id) + ".off";
   reader->SetFileName(path.c_str());
   reader->Update();
   vtkSmartPointer<vtkPolyData> mesh = reader->GetOutput();

@@ -6,7 +6,7 @@
 // missing meshes are reported as skipped.
 #include "meshseg/HeatGeodesic.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <benchmark/benchmark.h>
 

@@ -20,7 +20,7 @@
 #include "meshseg/FeaturePoints.h"
 #include "meshseg/Seeds.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <benchmark/benchmark.h>
 

@@ -13,6 +13,8 @@
 #include "vtkMeshSegOFFReader.h"
 #include "vtkMeshSegPointGuidedSegmentation.h"
 
+#include "meshseg/testing/Data.h"
+
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkLoopSubdivisionFilter.h"
@@ -22,16 +24,13 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
 #include <string>
 
 namespace
 {
 std::string MeshPath()
 {
-  const char* env = std::getenv("MESHSEG_SHARED_DIR");
-  const std::string shared = env ? env : std::string(MESHSEG_SOURCE_DIR) + "/../shared";
-  return shared + "/data/psb/off/126.off";
+  return meshseg::testing::SharedDataDir() + "/data/psb/off/126.off";
 }
 
 /// Benchmark mesh 126 after one Loop subdivision, or nullptr if absent.

@@ -4,24 +4,20 @@
 # are read from MESHSEG_SHARED_DIR (default ../shared beside the repository).
 foreach (_b IN ITEMS BenchGeodesic BenchHeatGeodesic BenchSeeds)
   add_executable(MeshSeg${_b} ${_b}.cxx)
-  target_link_libraries(MeshSeg${_b} PRIVATE MeshSegCore benchmark::benchmark)
-  target_include_directories(MeshSeg${_b} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Testing/Core")
-  target_compile_definitions(MeshSeg${_b} PRIVATE "MESHSEG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  target_link_libraries(MeshSeg${_b} PRIVATE MeshSegCore MeshSegTestSupport benchmark::benchmark)
 endforeach ()
 
 # Geometry on Loop-subdivided benchmark meshes (needs VTK for the OFF reader
 # and vtkLoopSubdivisionFilter).
 add_executable(MeshSegBenchGeometry BenchGeometry.cxx)
 target_link_libraries(MeshSegBenchGeometry PRIVATE
-  MeshSeg::Filters MeshSegCore VTK::FiltersModeling VTK::CommonDataModel benchmark::benchmark)
-target_compile_definitions(MeshSegBenchGeometry PRIVATE "MESHSEG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  MeshSeg::Filters MeshSegCore MeshSegTestSupport VTK::FiltersModeling VTK::CommonDataModel benchmark::benchmark)
 
 # The one-shot filter re-executed for a new NumberOfSegments only (the
 # ParaView slider): the cut of the cached hierarchy, against a full run.
 add_executable(MeshSegBenchSegmentCount BenchSegmentCount.cxx)
 target_link_libraries(MeshSegBenchSegmentCount PRIVATE
-  MeshSeg::Filters VTK::FiltersModeling VTK::CommonDataModel benchmark::benchmark)
-target_compile_definitions(MeshSegBenchSegmentCount PRIVATE "MESHSEG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  MeshSeg::Filters MeshSegTestSupport VTK::FiltersModeling VTK::CommonDataModel benchmark::benchmark)
 
 # Measurement programs (plain main): MeasureSeeds (seed counts, Sampled vs
 # All, Heat vs Exact), EvaluatePSB (the core pipeline's 1 - Rand index on
@@ -29,7 +25,5 @@ target_compile_definitions(MeshSegBenchSegmentCount PRIVATE "MESHSEG_SOURCE_DIR=
 # MeasureHeatAccuracy (heat against exact geodesics on every model).
 foreach (_m IN ITEMS MeasureSeeds EvaluatePSB MeasureHeatAccuracy)
   add_executable(MeshSeg${_m} ${_m}.cxx)
-  target_link_libraries(MeshSeg${_m} PRIVATE MeshSegCore MeshSegBenchmarkLibrary)
-  target_include_directories(MeshSeg${_m} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Testing/Core")
-  target_compile_definitions(MeshSeg${_m} PRIVATE "MESHSEG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  target_link_libraries(MeshSeg${_m} PRIVATE MeshSegCore MeshSegTestSupport)
 endforeach ()

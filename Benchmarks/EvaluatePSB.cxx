@@ -36,10 +36,10 @@
 #include "meshseg/SegmentationMetrics.h"
 #include "meshseg/Topology.h"
 
-#include "meshsegbench/Data.h"
-#include "meshsegbench/Scores.h"
+#include "meshseg/BenchmarkData.h"
+#include "meshseg/BenchmarkScores.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <algorithm>
 #include <cstdio>

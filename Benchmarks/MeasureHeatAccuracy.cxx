@@ -9,8 +9,8 @@
 // Prints one row per model (faces, flips, added vertices, mean relative
 // error with and without the intrinsic Delaunay triangulation), then the
 // mean, the largest error and the models above 3%.
-#include "HeatAccuracy.h"
-#include "TestMeshes.h"
+#include "meshseg/testing/HeatAccuracy.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <algorithm>
 #include <cstdio>

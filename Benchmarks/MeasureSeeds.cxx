@@ -19,9 +19,9 @@
 #include "meshseg/FeaturePoints.h"
 #include "meshseg/Seeds.h"
 
-#include "meshsegbench/Data.h"
+#include "meshseg/BenchmarkData.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <algorithm>
 #include <chrono>

@@ -22,3 +22,11 @@ if (MESHSEG_STANDALONE AND MESHSEG_WRAP_PYTHON AND MESHSEG_HAVE_PARAVIEW AND NOT
       "${Python3_EXECUTABLE}" "${MESHSEG_INSTALL_TEST_PVBATCH}")
   set_tests_properties(MeshSegInstall PROPERTIES LABELS "install" TIMEOUT 600 PROCESSORS 2)
 endif ()
+
+# The layers: nothing includes from Testing/ or Benchmarks/ outside them, the
+# product nothing of Support/, the core nothing of VTK (Layers/).
+add_test(NAME MeshSegLayers
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Layers/check_layers.py" "${CMAKE_SOURCE_DIR}")
+add_test(NAME MeshSegLayers-Check
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Layers/test_check_layers.py")
+set_tests_properties(MeshSegLayers MeshSegLayers-Check PROPERTIES LABELS "layers")

@@ -7,6 +7,8 @@ if (NOT TARGET Eigen3::Eigen)
 endif ()
 
 set(meshseg_core_sources
+  BenchmarkData.cxx
+  BenchmarkScores.cxx
   BoundaryRefinement.cxx
   Clean.cxx
   CoarseProxy.cxx
@@ -22,6 +24,7 @@ set(meshseg_core_sources
   IntrinsicDelaunay.cxx
   LongEdgeRefinement.cxx
   MaxFlow.cxx
+  OFFFile.cxx
   Pipeline.cxx
   ProxyFeaturePoints.cxx
   RegionGraph.cxx

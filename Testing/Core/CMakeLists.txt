@@ -24,10 +24,8 @@ set(meshseg_core_tests
   TestTopology)
 foreach (_t IN LISTS meshseg_core_tests)
   add_executable(MeshSegCore${_t} ${_t}.cxx)
-  target_link_libraries(MeshSegCore${_t} PRIVATE MeshSegCore MeshSegBenchmarkLibrary
+  target_link_libraries(MeshSegCore${_t} PRIVATE MeshSegCore MeshSegTestSupport
     GTest::gtest GTest::gtest_main)
-  target_include_directories(MeshSegCore${_t} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_compile_definitions(MeshSegCore${_t} PRIVATE "MESHSEG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
   # One CTest test per GoogleTest case, so that a case that skips itself
   # (GTEST_SKIP, e.g. benchmark data absent) is reported as skipped alone.
   gtest_discover_tests(MeshSegCore${_t}

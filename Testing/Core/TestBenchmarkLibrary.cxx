@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Tests of the benchmark library (Benchmarks/Library): the manifest and
+// Tests of the benchmark library (meshseg/BenchmarkData.h, BenchmarkScores.h): the manifest and
 // `.seg` files, the scoring and its anchors, and agreement with the
 // benchmark's own per-model means (reference/segeval_summary.tsv) when the
 // shared data is there.
-#include "meshsegbench/Data.h"
-#include "meshsegbench/Scores.h"
+#include "meshseg/BenchmarkData.h"
+#include "meshseg/BenchmarkScores.h"
 
 #include "meshseg/SegmentationMetrics.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

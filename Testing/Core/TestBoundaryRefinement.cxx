@@ -7,7 +7,7 @@
 #include "meshseg/MaxFlow.h"
 #include "meshseg/Pipeline.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 #include "meshseg/Clean.h"
 #include "meshseg/Topology.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include "meshseg/FeaturePoints.h"
 #include "meshseg/Pipeline.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // Tests of meshseg/Curvature.h against analytic principal curvatures.
 #include "meshseg/Curvature.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // candidate feature points, eq. 2, of Jiao, Zhang, Wu 2015).
 #include "meshseg/FeaturePoints.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

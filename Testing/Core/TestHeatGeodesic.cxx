@@ -7,8 +7,8 @@
 #include "meshseg/IntrinsicDelaunay.h"
 #include "meshseg/Topology.h"
 
-#include "HeatAccuracy.h"
-#include "TestMeshes.h"
+#include "meshseg/testing/HeatAccuracy.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -699,7 +699,7 @@ TEST(HeatGeodesic, TwoComponents)
     EXPECT_NEAR(d[n + i], ref12[i], 1e-9);
   }
 
-  // Different radii (TestMeshes' TwoDisjointSpheres): accurate in both.
+  // Different radii (TwoDisjointSpheres of the test-support library): accurate in both.
   const Mesh m = meshseg::testing::TwoDisjointSpheres(4);
   HeatGeodesicSolver solver(m.V, m.F);
   const Index n1 = static_cast<Index>(meshseg::testing::Icosphere(1.0, 4).V.rows());

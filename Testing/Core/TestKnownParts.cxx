@@ -4,11 +4,11 @@
 // the cup of Data/ (built by Data/make_meshes.py as unions of simple solids;
 // a face belongs to the solid whose surface is nearest to its centre, as
 // Examples/Python/evaluate_against_truth.py labels them), and synthetic
-// shapes of TestMeshes.h. Automatically and with the right segment count.
+// shapes of the test-support library (meshseg/testing/Shapes.h). Automatically and with the right segment count.
 #include "meshseg/Pipeline.h"
 #include "meshseg/SegmentationMetrics.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

@@ -11,7 +11,7 @@
 #include "meshseg/Pipeline.h"
 #include "meshseg/SegmentationMetrics.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

@@ -10,10 +10,10 @@
 #include "meshseg/Pipeline.h"
 #include "meshseg/SegmentationMetrics.h"
 
-#include "meshsegbench/Data.h"
-#include "meshsegbench/Scores.h"
+#include "meshseg/BenchmarkData.h"
+#include "meshseg/BenchmarkScores.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // edges, after the seeds already chosen, shared among components by area.
 #include "meshseg/SampleSeeds.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

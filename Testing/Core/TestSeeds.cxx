@@ -4,7 +4,7 @@
 #include "meshseg/FeaturePoints.h"
 #include "meshseg/Seeds.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include "meshseg/SegmentHierarchy.h"
 #include "meshseg/SegmentationMetrics.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

@@ -13,7 +13,7 @@
 #include "meshseg/SegmentationMetrics.h"
 #include "meshseg/Topology.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -37,7 +37,7 @@ namespace
 {
 
 // ---------------------------------------------------------------------------
-// Implicit shapes (the mesher and distance functions are in TestMeshes.h).
+// Implicit shapes (the mesher and distance functions are in meshseg/testing/ImplicitSurfaces.h).
 // ---------------------------------------------------------------------------
 
 /// A shape made of parts: the union (min) of the part distance functions.

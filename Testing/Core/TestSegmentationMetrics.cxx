@@ -3,9 +3,9 @@
 // Princeton Segmentation Benchmark's own segEval values (if the data exists).
 #include "meshseg/SegmentationMetrics.h"
 
-#include "meshsegbench/Data.h"
+#include "meshseg/BenchmarkData.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

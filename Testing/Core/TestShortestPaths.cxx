@@ -4,7 +4,7 @@
 #include "meshseg/ShortestPaths.h"
 #include "meshseg/Topology.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include "meshseg/Smoothing.h"
 #include "meshseg/Topology.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/TestSupport.h"
 
 #include <gtest/gtest.h>
 

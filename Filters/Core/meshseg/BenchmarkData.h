@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file Data.h
+ * @file BenchmarkData.h
  * @brief The Princeton Segmentation Benchmark's data layout (Chen,
  *        Golovinskiy, Funkhouser 2009) as MeshSeg reads it: the manifest of
  *        models, the `.seg` label files, and where the files of a model are.
@@ -15,8 +15,8 @@
  * programs of Benchmarks/ and the tests. VTK-free (the standard library and
  * the core's types only).
  */
-#ifndef meshsegbench_Data_h
-#define meshsegbench_Data_h
+#ifndef meshseg_BenchmarkData_h
+#define meshseg_BenchmarkData_h
 
 #include "meshseg/Types.h"
 

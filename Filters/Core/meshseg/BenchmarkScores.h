@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file Scores.h
+ * @file BenchmarkScores.h
  * @brief Scoring a segmentation against the benchmark's human segmentations,
  *        as the benchmark does (Chen, Golovinskiy, Funkhouser 2009): a
  *        model's value is the mean over its human segmentations, a set of
@@ -8,8 +8,8 @@
  *        (the humans against each other, one segment, one segment per face)
  *        and means per category.
  */
-#ifndef meshsegbench_Scores_h
-#define meshsegbench_Scores_h
+#ifndef meshseg_BenchmarkScores_h
+#define meshseg_BenchmarkScores_h
 
 #include "meshseg/SegmentationMetrics.h"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "meshsegbench/Scores.h"
+#include "meshseg/BenchmarkScores.h"
 
 #include <algorithm>
 #include <numeric>

@@ -9,7 +9,7 @@
 #include "meshseg/HeatGeodesic.h"
 #include "meshseg/Topology.h"
 
-#include "TestMeshes.h"
+#include "meshseg/testing/Meshes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "meshsegbench/Data.h"
+#include "meshseg/BenchmarkData.h"
 
 #include <algorithm>
 #include <cerrno>

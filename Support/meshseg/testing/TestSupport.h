@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file TestSupport.h
+ * @brief The whole test-support library (MeshSegTestSupport), for the tests
+ *        and the benchmarks: synthetic meshes, shapes with known parts,
+ *        implicit surfaces, the data folders and checks on labellings. Not
+ *        part of the product.
+ */
+#ifndef meshseg_testing_TestSupport_h
+#define meshseg_testing_TestSupport_h
+
+#include "meshseg/testing/Data.h"
+#include "meshseg/testing/ImplicitSurfaces.h"
+#include "meshseg/testing/Labels.h"
+#include "meshseg/testing/Meshes.h"
+#include "meshseg/testing/Shapes.h"
+
+#endif
