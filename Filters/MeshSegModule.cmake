@@ -30,6 +30,7 @@ set(private_names
   vtkMeshSegFilterSupport
   vtkMeshSegInputMapping
   vtkMeshSegOutputArrays
+  vtkMeshSegProgress
   )
 set(private_sources ${private_names} vtkMeshSegDistributedMeshMerge)
 list(TRANSFORM private_sources PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")

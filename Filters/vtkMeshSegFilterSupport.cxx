@@ -3,9 +3,6 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkInformation.h"
-#include "vtkVersion.h"
-
-#include <algorithm>
 
 namespace vtkMeshSegInternal
 {
@@ -19,18 +16,6 @@ int FillMeshAndPointsPorts(int port, vtkInformation* info)
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
   info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
-}
-
-meshseg::ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double begin, double end)
-{
-  return [algorithm, begin, end](double fraction) {
-    algorithm->UpdateProgress(begin + (end - begin) * std::min(1.0, std::max(0.0, fraction)));
-#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
-    return !algorithm->CheckAbort();
-#else
-    return !algorithm->GetAbortExecute();
-#endif
-  };
 }
 
 meshseg::GeodesicMethod ToCore(vtkMeshSegMeshAlgorithm::GeodesicMethods method)

@@ -3,8 +3,9 @@
  * @file vtkMeshSegFilterSupport.h
  * @brief Private to the MeshSeg filters (not wrapped): what the filters share
  * besides their superclass: the port declaration of a mesh plus optional
- * points, the bridge from the core's progress callback to UpdateProgress and
- * abort, and the conversion of the filters' properties to the core's options.
+ * points, and the conversion of the filters' properties to the core's
+ * options (and, through vtkMeshSegProgress.h, the bridge from the core's
+ * progress callback to UpdateProgress and abort).
  *
  * The core's option structs (meshseg::CurvatureOptions, FeaturePointOptions,
  * SeedOptions, SegmentationOptions) are the one statement of each
@@ -16,6 +17,7 @@
 #define vtkMeshSegFilterSupport_h
 
 #include "vtkMeshSegMeshAlgorithm.h"
+#include "vtkMeshSegProgress.h" // MakeProgress, for every filter
 
 #include "meshseg/Curvature.h"
 #include "meshseg/FeaturePoints.h"
@@ -38,13 +40,6 @@ namespace vtkMeshSegInternal
  * and optional points on port 1 (any vtkDataSet, e.g. picked points).
  */
 int FillMeshAndPointsPorts(int port, vtkInformation* info);
-
-/**
- * A progress callback for the core that maps [0, 1] to [begin, end] of the
- * algorithm's progress and returns false when the algorithm was asked to
- * abort (GetAbortExecute(), or CheckAbort() from VTK 9.3 on).
- */
-meshseg::ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0);
 
 /// @name The shared enumerations of vtkMeshSegMeshAlgorithm and the core's
 ///@{

@@ -3,8 +3,8 @@
 
 #include "vtkMeshSegCoreMesh.h"
 #include "vtkMeshSegDistributedMesh.h"
-#include "vtkMeshSegFilterSupport.h"
 #include "vtkMeshSegInputMapping.h"
+#include "vtkMeshSegProgress.h"
 
 #include "meshseg/Clean.h"
 

@@ -8,7 +8,7 @@
 #define meshseg_ConnectedSegments_h
 
 #include "meshseg/SegmentAssignment.h"
-#include "meshseg/Segmentation.h"
+#include "meshseg/SegmentationOptions.h"
 #include "meshseg/Topology.h"
 #include "meshseg/Types.h"
 

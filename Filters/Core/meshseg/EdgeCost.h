@@ -12,7 +12,7 @@
 #define meshseg_EdgeCost_h
 
 #include "meshseg/Curvature.h"
-#include "meshseg/Segmentation.h"
+#include "meshseg/SegmentationOptions.h"
 #include "meshseg/Topology.h"
 #include "meshseg/Types.h"
 

@@ -52,8 +52,8 @@
  *    fields together (Heat: in blocks sharing each pass over the Cholesky
  *    factors, ~4x cheaper per field at 200k faces than one at a time; the
  *    sampling with the solver's own distances needed one solve per sample,
- *    in sequence). On the 38 PSB meshes the mean 1 - Rand index of the
- *    default segmentation went from 0.178 to 0.177 with this change.
+ *    in sequence); the segmentation measured alike either way
+ *    (Documentation/PaperMapping.md).
  *    Start of the sampling (numbering independent): the vertex nearest (in
  *    Euclidean distance, ties by id) to the area-weighted centroid of the
  *    component; the first sample is the vertex farthest from it (ties by
@@ -98,26 +98,15 @@ struct FeaturePointOptions
   /// Evaluation of A. Default Sampled.
   AverageGeodesicMode Mode = AverageGeodesicMode::Sampled;
   /// Number of farthest-point samples per component in Sampled mode, >= 1
-  /// (clamped to the number of vertices of the component). Default 64. On the
-  /// 38 PSB meshes, against Mode All (Heat, every vertex a source), Pearson r
-  /// of A (mean / minimum over meshes): k = 8: 0.970 / 0.763, 16: 0.9972 /
-  /// 0.977, 32: 0.9993 / 0.994, 64: 0.99975 / 0.9988, 128: 0.99981 / 0.9994;
-  /// candidates matched within 2% of the mesh size (precision / recall):
-  /// 32: 0.85 / 0.75, 64: 0.86 / 0.76, 128: 0.87 / 0.77. Seed selection is
-  /// sensitive to small changes of A (the same seed set within 2% of the size
-  /// on 8-10 of 38 meshes for k >= 32; the seed counts differ by 0.7-0.8 on
-  /// average) but Sampled is no worse than All against the human part counts
-  /// (mean |#seeds - median human k| 2.30 at k = 64 vs 2.57 for All). 64 is
-  /// where the correlation saturates; it costs ~0.02 s at 8k faces.
+  /// (clamped to the number of vertices of the component). Default 64, where
+  /// the correlation of A with Mode All saturates (the measurements are in
+  /// Documentation/PaperMapping.md).
   int NumberOfSamples = 64;
-  /// Geodesic method for the distance fields. Default Heat: one exact solve
-  /// costs ~60 ms at 8k faces (64 samples: ~4 s, beyond the paper's 0.82 s
-  /// for seed selection) and ~0.6 s at 50k faces; a heat solve ~0.4 ms at 8k
-  /// faces after a ~0.07 s factorisation. A from Heat and from Exact (both
-  /// Sampled, 64 samples) correlate with r >= 0.995 on all 38 PSB meshes
-  /// (mean 0.9992; mean relative difference 0.2-1.7% per mesh); All-mode
-  /// Exact vs Heat on the two 3322-face meshes: r = 0.9997 and 0.9995. Ignored by the overload that takes
-  /// a prebuilt GeodesicSolver (the solver's method is used).
+  /// Geodesic method for the distance fields. Default Heat: after one
+  /// factorisation a heat solve is far cheaper than an exact one, and A
+  /// from either correlates closely (Documentation/PaperMapping.md).
+  /// Ignored by the overload that takes a prebuilt GeodesicSolver (the
+  /// solver's method is used).
   GeodesicMethod Method = GeodesicMethod::Heat;
   /// Threads of the geodesic solver built by ComputeFeaturePoints(V, F, ...)
   /// (see GeodesicSolver): 0 = automatic, 1 = none. The result does not
@@ -130,12 +119,9 @@ struct FeaturePointOptions
   /// maxima (eq. 2 on the proxy), at the mesh vertices they stand for. (Below
   /// twice, a proxy would save little: the benchmark's meshes, at most 56k
   /// faces, are always computed at full resolution.) 0: always at full
-  /// resolution. Default 50000: on the 114 benchmark models subdivided to 16
-  /// times their faces (same shapes), scored on the originals through the
-  /// parent faces, mean 1 - RI 0.212 against 0.227 at full resolution (105
-  /// models proxied; 100000: 0.217), 2.6 s against 8.9 s per model (median);
-  /// see Documentation/Filters.md. Ignored by the overload with a prebuilt
-  /// solver.
+  /// resolution. Default 50000 (measured on finer copies of the benchmark
+  /// models: Documentation/Filters.md, "Large meshes"). Ignored by the
+  /// overload with a prebuilt solver.
   Index ProxyFaces = 50000;
 };
 

@@ -54,16 +54,13 @@ struct PipelineOptions
    * estimate n (EstimateNoise) exceeds NoiseThreshold, else none.
    */
   int SmoothingIterations = -1;
-  /// The automatic smoothing's threshold. On the 114 benchmark models the
-  /// estimate is below 0.03 on all but seven clean ones: six of the eight
-  /// Armadillo models (a range scan; 0.039 to 0.046; the smoothing takes the
-  /// category's 1 - RI from 0.094 to 0.080) and 386 (0.077); it is 0.08 to
-  /// 0.11 with Gaussian noise of 0.1 mean edge lengths, at least 0.15 with
-  /// 0.3.
+  /// The automatic smoothing's threshold: above the estimate of clean meshes,
+  /// below that of meshes with Gaussian noise of a tenth of the mean edge
+  /// length (the estimates of the benchmark models are in
+  /// Documentation/PaperMapping.md). Default 0.035.
   double NoiseThreshold = 0.035;
-  /// The automatic smoothing's steps per squared estimate: 3000 gives about
-  /// 160 steps for noise of 0.3 mean edge lengths (estimate 0.23) and 290
-  /// for 0.6 (0.31), the counts that measured best for those levels.
+  /// The automatic smoothing's steps per squared estimate: the counts that
+  /// measured best for noise of 0.3 and 0.6 mean edge lengths. Default 3000.
   double NoiseSmoothingScale = 3000.0;
 };
 

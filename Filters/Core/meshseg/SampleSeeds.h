@@ -26,7 +26,7 @@
 #ifndef meshseg_SampleSeeds_h
 #define meshseg_SampleSeeds_h
 
-#include "meshseg/Seeds.h"
+#include "meshseg/SeedOptions.h"
 #include "meshseg/Topology.h"
 #include "meshseg/Types.h"
 

@@ -9,7 +9,7 @@
 #ifndef meshseg_SegmentAssignment_h
 #define meshseg_SegmentAssignment_h
 
-#include "meshseg/Segmentation.h"
+#include "meshseg/SegmentationOptions.h"
 #include "meshseg/Topology.h"
 #include "meshseg/Types.h"
 

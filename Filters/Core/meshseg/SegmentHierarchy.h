@@ -45,8 +45,7 @@
  *  4. past the automatic cut, the pair of least score times the square
  *     root of the smaller segment's share of its component's area: for
  *     fewer segments than the automatic count, small parts join their
- *     neighbours before large ones do (measured on the benchmark with the
- *     humans' counts: 0.120 against 0.144 without the factor).
+ *     neighbours before large ones do.
  * Only segments that share a mesh edge between their faces are neighbours,
  * so every union of fine segments is face-connected.
  */
@@ -54,7 +53,8 @@
 #define meshseg_SegmentHierarchy_h
 
 #include "meshseg/SegmentLabels.h"
-#include "meshseg/Segmentation.h"
+#include "meshseg/SegmentMerge.h"
+#include "meshseg/SegmentationOptions.h"
 #include "meshseg/Topology.h"
 #include "meshseg/Types.h"
 
@@ -73,12 +73,9 @@ constexpr double NeckPenalty = 4.0;
  * at most this (radians, about 8.6 degrees) is no neck: without the
  * exception, the patches of a round body (a sphere with arms) met each
  * other on "necks" and the body stayed in pieces. A sharp convex rim (a
- * bearing's, a plier's) bends far more and stays a neck. On the 114
- * benchmark models, before the boundary refinement, against no exception:
- * 1 - RI 0.1237 against 0.1251 automatically, 0.1222 against 0.1225 with
- * the humans' counts (MeshSegEvaluatePSB); 0.1 and 0.15 measure alike,
- * 0.05 leaves the sphere's body in pieces, and dropping the concave-edge
- * test costs 0.02.
+ * bearing's, a plier's) bends far more and stays a neck. (The
+ * measurements of this and the two constants below are in
+ * Documentation/PaperMapping.md.)
  */
 constexpr double NeckSmoothBend = 0.15;
 
@@ -89,14 +86,8 @@ constexpr double NeckSmoothBend = 0.15;
  * is its concavity plus ContactPenalty (radians): the bend of a few edges
  * says little, so a segment joins the neighbour it shares a boundary with
  * before one it only touches. Without it, a patch of a body that touched an
- * arm at two edges of no bend went to the arm, whose ids came first (a
- * sphere with 5 arms: 1 - RI 0.077, with it 0.034). On the 114 benchmark
- * models (MeshSegEvaluatePSB), against no contact rule: 0.1155 against
- * 0.1175 automatically, 0.1116 against 0.1154 with the humans' counts
- * (Airplane -0.009, Plier -0.021, Fish -0.009; no category worse by more
- * than 0.003). Ratios 0.15-0.5 and penalties 0.01-0.03 measure within
- * 0.001 of that except on one bearing, which breaks at 0.15-0.2 and at
- * 0.5; penalties of 0.04 and more break an airplane.
+ * arm at two edges of no bend went to the arm, whose ids came first, and
+ * stayed there as a strip of body down the arm.
  */
 constexpr double ContactRatio = 0.3;
 constexpr double ContactPenalty = 0.02;

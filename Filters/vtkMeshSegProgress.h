@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file vtkMeshSegProgress.h
+ * @brief Private to the MeshSeg filters (not wrapped): the bridge from the
+ * core's progress callback to a VTK algorithm's progress and abort.
+ */
+#ifndef vtkMeshSegProgress_h
+#define vtkMeshSegProgress_h
+
+#include "meshseg/Types.h"
+
+class vtkAlgorithm;
+
+namespace vtkMeshSegInternal
+{
+/**
+ * A progress callback for the core that maps [0, 1] to [begin, end] of the
+ * algorithm's progress and returns false when the algorithm was asked to
+ * abort (GetAbortExecute(), or CheckAbort() from VTK 9.3 on).
+ */
+meshseg::ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0);
+}
+
+#endif
