@@ -7,7 +7,7 @@
 #include "vtkMeshSegSplitSegments.h"
 
 #include "meshseg/Pipeline.h"
-#include "meshseg/Topology.h"
+#include "meshseg/Segmenter.h"
 
 #include "vtkCellData.h"
 #include "vtkDataSet.h"
@@ -38,10 +38,7 @@ struct vtkMeshSegPointGuidedSegmentation::CachedStages
   vtkMTimeType InputTime = 0;
   vtkDataObject* Points = nullptr;
   vtkMTimeType PointsTime = 0;
-  bool UserSeeds = false;
-  meshseg::PipelineResult Result;
-  // Built at the first re-cut (RunPipeline keeps none), for the refinement.
-  std::unique_ptr<meshseg::TriMeshTopology> Topology;
+  meshseg::Segmenter Stages;
 };
 
 //------------------------------------------------------------------------------
@@ -220,22 +217,13 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
   const bool reuse = cache && cache->OptionsTime == this->OptionsTime &&
     cache->Input == pipelineInput && pipelineInput && cache->InputTime == pipelineInput->GetMTime() &&
     cache->Points == pipelinePoints &&
-    cache->PointsTime == (pipelinePoints ? pipelinePoints->GetMTime() : 0) &&
-    cache->Result.Segmentation.FaceLabels.size() == static_cast<size_t>(this->PreparedMesh().F.rows());
+    cache->PointsTime == (pipelinePoints ? pipelinePoints->GetMTime() : 0) && cache->Stages.HasResult() &&
+    cache->Stages.Faces().rows() == this->PreparedMesh().F.rows();
   if (reuse)
   {
     try
     {
-      // The geometry the stages measured (smoothed or not).
-      const meshseg::Points& measured = cache->Result.SmoothingIterations > 0
-        ? cache->Result.SmoothedPoints
-        : this->PreparedMesh().V;
-      if (!cache->Topology)
-      {
-        cache->Topology = std::make_unique<meshseg::TriMeshTopology>(measured, this->PreparedMesh().F);
-      }
-      meshseg::RecutSegmentation(*cache->Topology, measured, cache->Result.Segmentation,
-        cache->Result.Seeds.Seeds, options.Segmentation);
+      cache->Stages.Recut(options.Segmentation);
     }
     catch (const std::exception& e)
     {
@@ -249,7 +237,7 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
     auto fresh = std::make_unique<CachedStages>();
     try
     {
-      fresh->Result = meshseg::RunPipeline(this->PreparedMesh().V, this->PreparedMesh().F, options,
+      fresh->Stages.Run(this->PreparedMesh().V, this->PreparedMesh().F, options,
         vtkMeshSegInternal::MakeProgress(this));
     }
     catch (const meshseg::Aborted&)
@@ -269,7 +257,7 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
     this->Cache = std::move(fresh);
     cache = this->Cache.get();
   }
-  const meshseg::PipelineResult& r = cache->Result;
+  const meshseg::PipelineResult& r = cache->Stages.Result();
   if (r.Segmentation.NumberOfSegments < options.Segmentation.NumberOfSegments)
   {
     vtkWarningMacro("NumberOfSegments is " << options.Segmentation.NumberOfSegments << " but the seeds grew "

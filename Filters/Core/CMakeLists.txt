@@ -32,6 +32,7 @@ set(meshseg_core_sources
   SegmentHierarchy.cxx
   SegmentAssignment.cxx
   Seeds.cxx
+  Segmenter.cxx
   Segmentation.cxx
   Smoothing.cxx
   SegmentationMetrics.cxx

@@ -15,13 +15,28 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 from .MeshSegFilters import vtkMeshSegOFFReader, vtkMeshSegPointGuidedSegmentation
 
-Segmentation = collections.namedtuple("Segmentation", ["labels", "seeds", "stats"])
-Segmentation.__doc__ = """The result of meshseg.segment.
+class Segmentation(collections.namedtuple("Segmentation", ["labels", "seeds", "stats"])):
+    """The result of meshseg.segment.
 
-labels: one segment label per face, in the faces' order (numpy int array)
-seeds: the seed vertices' ids (numpy int array)
-stats: counts and seconds per stage (dict)
-"""
+    labels: one segment label per face, in the faces' order (numpy int array)
+    seeds: the seed vertices' ids (numpy int array)
+    stats: counts and seconds per stage (dict)
+
+    recut(number_of_segments) cuts the same segmentation at another count.
+    """
+
+    def recut(self, number_of_segments):
+        """The same segmentation at `number_of_segments` segments (0: the
+        automatic count), cut from the kept merge hierarchy: the stages are
+        not computed again, and the labels are those meshseg.segment gives
+        with that count. Returns a new Segmentation."""
+        segmentation, mesh = self._stages
+        segmentation.SetNumberOfSegments(int(number_of_segments))
+        if segmentation.GetNumberOfSegments() != int(number_of_segments):
+            raise ValueError("number_of_segments must be in [%d, %d], got %r" % (
+                segmentation.GetNumberOfSegmentsMinValue(), segmentation.GetNumberOfSegmentsMaxValue(),
+                number_of_segments))
+        return _run(segmentation, mesh)
 
 _GEODESIC_METHODS = {"exact": 0, "heat": 1, "dijkstra": 2}
 
@@ -121,7 +136,9 @@ def segment(points, faces, **options):
 
     Returns Segmentation(labels, seeds, stats): one label per face in the
     faces' order, the seed vertex ids, and a dict of counts ("segments",
-    "seeds", "candidates", "smoothing_iterations") and per-stage "seconds".
+    "seeds", "candidates", "smoothing_iterations") and per-stage "seconds";
+    its recut(k) gives the segmentation at k segments without computing the
+    stages again.
     Raises ValueError on a malformed mesh, TypeError on an unknown option and
     RuntimeError with VTK's message when the segmentation fails.
     """
@@ -129,19 +146,25 @@ def segment(points, faces, **options):
     segmentation = vtkMeshSegPointGuidedSegmentation()
     _configure(segmentation, options)
     segmentation.SetInputData(mesh)
+    return _run(segmentation, mesh)
+
+
+def _run(segmentation, mesh):
+    """Updates the one-shot filter on `mesh` and reads its result; the
+    result keeps the filter (and so its stages) for Segmentation.recut."""
     errors = _Errors(segmentation)
     segmentation.UpdatePiece(0, 1, 0)  # this mesh alone, even under MPI (see read_polydata)
     errors.raise_if_any("cannot segment the mesh")
-    result = segmentation.GetOutput()
-    cell_labels = result.GetCellData().GetArray("SegmentId")
+    output = segmentation.GetOutput()
+    cell_labels = output.GetCellData().GetArray("SegmentId")
     if cell_labels is None or cell_labels.GetNumberOfTuples() != mesh.GetNumberOfCells():
         raise RuntimeError("the segmentation gave no label per face (was it aborted?)")
     labels = numpy_support.vtk_to_numpy(cell_labels).astype(numpy.int64, copy=True)
-    field = result.GetFieldData()
+    field = output.GetFieldData()
     seed_ids = field.GetArray("SeedPointIds")
     seeds = (numpy_support.vtk_to_numpy(seed_ids).astype(numpy.int64, copy=True) if seed_ids is not None
              else numpy.zeros(0, dtype=numpy.int64))
-    feature = result.GetPointData().GetArray("FeaturePoint")
+    feature = output.GetPointData().GetArray("FeaturePoint")
     stats = {
         "vertices": mesh.GetNumberOfPoints(),
         "faces": mesh.GetNumberOfCells(),
@@ -156,7 +179,9 @@ def segment(points, faces, **options):
     if names is not None and seconds is not None:
         stats["seconds"] = {names.GetValue(i).replace(" ", "_"): seconds.GetValue(i)
                             for i in range(seconds.GetNumberOfTuples())}
-    return Segmentation(labels, seeds, stats)
+    result = Segmentation(labels, seeds, stats)
+    result._stages = (segmentation, mesh)
+    return result
 
 
 def read_polydata(path):

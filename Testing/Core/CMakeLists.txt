@@ -15,6 +15,7 @@ set(meshseg_core_tests
   TestResolution
   TestSampleSeeds
   TestSeeds
+  TestSegmenter
   TestSegmentation
   TestSegmentHierarchy
   TestSegmentationMetrics

@@ -47,6 +47,21 @@ check(all(k in result.stats["seconds"] for k in ("curvature", "feature_points", 
 # Faces as nested lists; options in snake case; the paper preset.
 listed = meshseg.segment(points.tolist(), faces.tolist(), number_of_segments=3)
 check(len(numpy.unique(listed.labels)) == 3, "number_of_segments=3 gives 3 segments from lists")
+# A re-cut of the kept stages gives the labels of a run at that count, and
+# takes no time in the stages before the segmentation.
+recut = result.recut(3)
+check(numpy.array_equal(recut.labels, listed.labels) and recut.stats["segments"] == 3,
+      "recut(3) gives the labels of number_of_segments=3")
+check(recut.stats["seconds"]["feature_points"] == 0.0 and recut.stats["seconds"]["curvature"] == 0.0,
+      "recut(3) computes no stage again: %s" % recut.stats["seconds"])
+check(numpy.array_equal(result.recut(0).labels, result.labels), "recut(0) gives the automatic labels again")
+check(numpy.array_equal(recut.recut(5).labels, meshseg.segment(points, faces, number_of_segments=5).labels),
+      "a re-cut's recut(5) gives the labels of number_of_segments=5")
+try:
+    result.recut(-1)
+    check(False, "recut(-1): no error")
+except ValueError as e:
+    check(True, "recut(-1): ValueError: %s" % e)
 paper = meshseg.segment(points, faces, paper=True, geodesic_method="heat")
 check(paper.labels.shape == (6000,) and paper.stats["segments"] >= 1, "paper=True runs")
 

@@ -17,8 +17,8 @@
  * With seeds given (PipelineOptions::UserSeeds), stages 3 and 4 are
  * skipped and those vertices are the seeds.
  *
- * Used by the one-shot VTK filter (vtkMeshSegPointGuidedSegmentation), hence
- * by the command-line tool. Deterministic.
+ * RunPipeline runs them once; a meshseg::Segmenter (Segmenter.h) runs them
+ * and keeps what a cut at another segment count needs. Deterministic.
  */
 #ifndef meshseg_Pipeline_h
 #define meshseg_Pipeline_h
