@@ -41,6 +41,7 @@ list(TRANSFORM private_headers APPEND ".h")
 
 vtk_module_add_module(MeshSeg::Filters
   CLASSES ${classes}
+  HEADERS "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegPropertyMacros.h"
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(MeshSeg::Filters

@@ -60,8 +60,7 @@ int vtkMeshSegCurvatures::ExecuteMesh(
 void vtkMeshSegCurvatures::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NumberOfRings: " << this->NumberOfRings << "\n";
-  os << indent << "FitLinearTerms: " << (this->FitLinearTerms ? "On" : "Off") << "\n";
+  vtkMeshSegInternal::PrintCurvatureOptions(this, os, indent);
   os << indent << "ComputePrincipalDirections: " << (this->ComputePrincipalDirections ? "On" : "Off")
      << "\n";
 }

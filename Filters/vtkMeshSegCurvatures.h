@@ -31,6 +31,7 @@
 
 #include "MeshSegFiltersModule.h" // for export macro
 #include "vtkMeshSegMeshAlgorithm.h"
+#include "vtkMeshSegPropertyMacros.h" // for the properties
 
 class MESHSEGFILTERS_EXPORT vtkMeshSegCurvatures : public vtkMeshSegMeshAlgorithm
 {
@@ -42,23 +43,20 @@ public:
   ///@{
   /**
    * Neighbourhood size in edge rings, 1 to 8 (clamped). Vertices with too
-   * few neighbours for the fit use one ring more. Meaning and default:
+   * few neighbours for the fit use one ring more. Default 2. Meaning:
    * meshseg::CurvatureOptions::NumberOfRings.
    */
-  vtkSetClampMacro(NumberOfRings, int, 1, 8);
-  vtkGetMacro(NumberOfRings, int);
+  vtkMeshSegNumberOfRingsProperty();
   ///@}
 
   ///@{
   /**
    * Fit the linear terms d x + e y too, which corrects for a vertex normal
    * that is not exactly the surface normal; off: the normal is taken as exact
-   * and only the quadratic terms are fitted. Default:
+   * and only the quadratic terms are fitted. Default on. Meaning:
    * meshseg::CurvatureOptions::FitLinearTerms.
    */
-  vtkSetMacro(FitLinearTerms, bool);
-  vtkGetMacro(FitLinearTerms, bool);
-  vtkBooleanMacro(FitLinearTerms, bool);
+  vtkMeshSegFitLinearTermsProperty();
   ///@}
 
   ///@{
@@ -80,8 +78,7 @@ protected:
 
   // Zero until the constructor sets the core's defaults (the setters it
   // calls compare with the current value).
-  int NumberOfRings = 0;
-  bool FitLinearTerms = false;
+  vtkMeshSegCurvatureMembers();
   bool ComputePrincipalDirections = false;
 
 private:

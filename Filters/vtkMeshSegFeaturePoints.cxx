@@ -57,11 +57,8 @@ int vtkMeshSegFeaturePoints::ExecuteMesh(
 void vtkMeshSegFeaturePoints::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mode: " << GetFeaturePointModeName(this->Mode) << "\n";
-  os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
-  os << indent << "ProxyFaces: " << this->ProxyFaces << "\n";
+  vtkMeshSegInternal::PrintFeaturePointOptions(this, "Mode", this->Mode, os, indent);
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
-  os << indent << "GeodesicMethod: " << GetGeodesicMethodName(this->GeodesicMethod) << "\n";
 }
 
 //------------------------------------------------------------------------------

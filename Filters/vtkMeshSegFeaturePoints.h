@@ -32,6 +32,7 @@
 
 #include "MeshSegFiltersModule.h" // for export macro
 #include "vtkMeshSegMeshAlgorithm.h"
+#include "vtkMeshSegPropertyMacros.h" // for the properties
 
 class MESHSEGFILTERS_EXPORT vtkMeshSegFeaturePoints : public vtkMeshSegMeshAlgorithm
 {
@@ -43,34 +44,29 @@ public:
   ///@{
   /**
    * ALL or SAMPLED sources for the average geodesic distance (shared
-   * enumeration FeaturePointModes). Default: meshseg::FeaturePointOptions::Mode.
+   * enumeration FeaturePointModes). Default SAMPLED. Meaning:
+   * meshseg::FeaturePointOptions::Mode. (The filters that find feature
+   * points on the way to seeds call it FeaturePointMode.)
    */
-  vtkSetClampMacro(Mode, int, ALL, SAMPLED);
-  vtkGetMacro(Mode, int);
-  void SetModeToAll() { this->SetMode(ALL); }
-  void SetModeToSampled() { this->SetMode(SAMPLED); }
+  vtkMeshSegFeaturePointModeProperty(Mode);
   ///@}
 
   ///@{
   /**
    * Number of farthest-point samples in SAMPLED mode, 1 to 100000 (capped at
-   * the number of vertices). Meaning and default:
+   * the number of vertices). Default 64. Meaning:
    * meshseg::FeaturePointOptions::NumberOfSamples.
    */
-  vtkSetClampMacro(NumberOfSamples, int, 1, 100000);
-  vtkGetMacro(NumberOfSamples, int);
+  vtkMeshSegNumberOfSamplesProperty();
   ///@}
 
   ///@{
   /**
    * Geodesic method: EXACT, HEAT or DIJKSTRA (shared enumeration
-   * GeodesicMethods). Default: meshseg::FeaturePointOptions::Method.
+   * GeodesicMethods). Default HEAT. Meaning:
+   * meshseg::FeaturePointOptions::Method.
    */
-  vtkSetClampMacro(GeodesicMethod, int, EXACT, DIJKSTRA);
-  vtkGetMacro(GeodesicMethod, int);
-  void SetGeodesicMethodToExact() { this->SetGeodesicMethod(EXACT); }
-  void SetGeodesicMethodToHeat() { this->SetGeodesicMethod(HEAT); }
-  void SetGeodesicMethodToDijkstra() { this->SetGeodesicMethod(DIJKSTRA); }
+  vtkMeshSegGeodesicMethodProperty();
   ///@}
 
   ///@{
@@ -78,10 +74,9 @@ public:
    * Threads of the geodesic solver, 0 to 64: 0 automatic (two on a machine
    * with two cores or more), 1 none. HEAT factorises its systems and solves
    * blocks of sample fields concurrently. The result does not depend on it.
-   * Default: meshseg::FeaturePointOptions::NumberOfThreads.
+   * Default 0. Meaning: meshseg::FeaturePointOptions::NumberOfThreads.
    */
-  vtkSetClampMacro(NumberOfThreads, int, 0, 64);
-  vtkGetMacro(NumberOfThreads, int);
+  vtkMeshSegNumberOfThreadsProperty();
   ///@}
 
   ///@{
@@ -89,11 +84,10 @@ public:
    * Large meshes: a mesh of more than twice ProxyFaces faces has the average
    * geodesic distance computed on a coarse copy of about ProxyFaces faces and
    * carried back to every point (Filters/Core/meshseg/CoarseProxy.h); 0
-   * always computes it at full resolution. 0 or at least 8. Meaning and
-   * default: meshseg::FeaturePointOptions::ProxyFaces.
+   * always computes it at full resolution. 0 or at least 8. Default 50000.
+   * Meaning: meshseg::FeaturePointOptions::ProxyFaces.
    */
-  vtkSetClampMacro(ProxyFaces, int, 0, VTK_INT_MAX);
-  vtkGetMacro(ProxyFaces, int);
+  vtkMeshSegProxyFacesProperty();
   ///@}
 
 protected:

@@ -76,7 +76,7 @@ void SetCurvatureOptions(Filter* f, const meshseg::CurvatureOptions& o)
   f->SetFitLinearTerms(o.FitLinearTerms);
 }
 
-/// Filters with MaximumNumberOfSeeds, Radius, RadiusFactor, CentreRule,
+/// Filters with MaximumNumberOfSeeds, Radius, RadiusFactor, CenterRule,
 /// NumberOfSampleSeeds and SmallComponentAreaFraction.
 template <class Filter>
 meshseg::SeedOptions SeedOptionsOf(Filter* f)
@@ -85,7 +85,7 @@ meshseg::SeedOptions SeedOptionsOf(Filter* f)
   o.MaximumNumberOfSeeds = f->GetMaximumNumberOfSeeds();
   o.Radius = f->GetRadius();
   o.RadiusFactor = f->GetRadiusFactor();
-  o.CentreRule = f->GetCentreRule();
+  o.CentreRule = f->GetCenterRule();
   o.NumberOfSampleSeeds = f->GetNumberOfSampleSeeds();
   o.SmallComponentAreaFraction = f->GetSmallComponentAreaFraction();
   return o;
@@ -97,7 +97,7 @@ void SetSeedOptions(Filter* f, const meshseg::SeedOptions& o)
   f->SetMaximumNumberOfSeeds(o.MaximumNumberOfSeeds);
   f->SetRadius(o.Radius);
   f->SetRadiusFactor(o.RadiusFactor);
-  f->SetCentreRule(o.CentreRule);
+  f->SetCenterRule(o.CentreRule);
   f->SetNumberOfSampleSeeds(o.NumberOfSampleSeeds);
   f->SetSmallComponentAreaFraction(o.SmallComponentAreaFraction);
 }
@@ -171,13 +171,34 @@ void PrintSegmentationOptions(Filter* f, ostream& os, vtkIndent indent)
   os << indent << "NumberOfSegments: " << f->GetNumberOfSegments() << "\n";
 }
 
+/// The PrintSelf lines of vtkMeshSegCurvatureProperties().
+template <class Filter>
+void PrintCurvatureOptions(Filter* f, ostream& os, vtkIndent indent)
+{
+  os << indent << "NumberOfRings: " << f->GetNumberOfRings() << "\n";
+  os << indent << "FitLinearTerms: " << (f->GetFitLinearTerms() ? "On" : "Off") << "\n";
+}
+
+/// The PrintSelf lines of vtkMeshSegFeaturePointProperties(), the mode
+/// printed under `modeName` with its value `mode`.
+template <class Filter>
+void PrintFeaturePointOptions(Filter* f, const char* modeName, int mode, ostream& os, vtkIndent indent)
+{
+  os << indent << modeName << ": " << vtkMeshSegMeshAlgorithm::GetFeaturePointModeName(mode) << "\n";
+  os << indent << "NumberOfSamples: " << f->GetNumberOfSamples() << "\n";
+  os << indent << "ProxyFaces: " << f->GetProxyFaces() << "\n";
+  os << indent << "GeodesicMethod: " << vtkMeshSegMeshAlgorithm::GetGeodesicMethodName(f->GetGeodesicMethod())
+     << "\n";
+}
+
+/// The PrintSelf lines of vtkMeshSegSeedProperties().
 template <class Filter>
 void PrintSeedOptions(Filter* f, ostream& os, vtkIndent indent)
 {
   os << indent << "MaximumNumberOfSeeds: " << f->GetMaximumNumberOfSeeds() << "\n";
   os << indent << "Radius: " << f->GetRadius() << "\n";
   os << indent << "RadiusFactor: " << f->GetRadiusFactor() << "\n";
-  os << indent << "CentreRule: " << (f->GetCentreRule() ? "On" : "Off") << "\n";
+  os << indent << "CenterRule: " << (f->GetCenterRule() ? "On" : "Off") << "\n";
   os << indent << "NumberOfSampleSeeds: " << f->GetNumberOfSampleSeeds() << "\n";
   os << indent << "SmallComponentAreaFraction: " << f->GetSmallComponentAreaFraction() << "\n";
 }

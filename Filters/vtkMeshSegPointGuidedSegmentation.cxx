@@ -303,14 +303,10 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
 void vtkMeshSegPointGuidedSegmentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NumberOfRings: " << this->NumberOfRings << "\n";
-  os << indent << "FitLinearTerms: " << (this->FitLinearTerms ? "On" : "Off") << "\n";
+  vtkMeshSegInternal::PrintCurvatureOptions(this, os, indent);
   os << indent << "GenerateSegmentBlocks: " << (this->GenerateSegmentBlocks ? "On" : "Off") << "\n";
-  os << indent << "FeaturePointMode: " << GetFeaturePointModeName(this->FeaturePointMode) << "\n";
-  os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
-  os << indent << "ProxyFaces: " << this->ProxyFaces << "\n";
+  vtkMeshSegInternal::PrintFeaturePointOptions(this, "FeaturePointMode", this->FeaturePointMode, os, indent);
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
-  os << indent << "GeodesicMethod: " << GetGeodesicMethodName(this->GeodesicMethod) << "\n";
   vtkMeshSegInternal::PrintSeedOptions(this, os, indent);
   os << indent << "SeedIds: " << this->SeedIds.size() << "\n";
   vtkMeshSegInternal::PrintSegmentationOptions(this, os, indent);

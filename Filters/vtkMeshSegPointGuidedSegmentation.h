@@ -54,6 +54,7 @@
 
 #include "MeshSegFiltersModule.h" // for export macro
 #include "vtkMeshSegMeshAlgorithm.h"
+#include "vtkMeshSegPropertyMacros.h" // for the properties
 
 #include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
@@ -68,54 +69,31 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** Curvature (see vtkMeshSegCurvatures; meshseg::CurvatureOptions). */
-  vtkSetClampMacro(NumberOfRings, int, 1, 8);
-  vtkGetMacro(NumberOfRings, int);
-  vtkSetMacro(FitLinearTerms, bool);
-  vtkGetMacro(FitLinearTerms, bool);
-  vtkBooleanMacro(FitLinearTerms, bool);
+  /**
+   * Curvature: NumberOfRings and FitLinearTerms, the properties of
+   * vtkMeshSegCurvatures (its ComputePrincipalDirections aside: the
+   * directions are not part of this output).
+   */
+  vtkMeshSegCurvatureProperties();
   ///@}
 
   ///@{
   /**
-   * Feature points (see vtkMeshSegFeaturePoints; meshseg::FeaturePointOptions):
-   * FeaturePointMode ALL or SAMPLED, the number of samples, the threads of the
-   * geodesic solver (0 automatic; no effect on the result) and its method
-   * EXACT, HEAT or DIJKSTRA.
+   * Feature points: FeaturePointMode (vtkMeshSegFeaturePoints' Mode),
+   * NumberOfSamples, GeodesicMethod, ProxyFaces and NumberOfThreads, the
+   * properties of vtkMeshSegFeaturePoints.
    */
-  vtkSetClampMacro(FeaturePointMode, int, ALL, SAMPLED);
-  vtkGetMacro(FeaturePointMode, int);
-  void SetFeaturePointModeToAll() { this->SetFeaturePointMode(ALL); }
-  void SetFeaturePointModeToSampled() { this->SetFeaturePointMode(SAMPLED); }
-  vtkSetClampMacro(NumberOfSamples, int, 1, 100000);
-  vtkGetMacro(NumberOfSamples, int);
-  vtkSetClampMacro(NumberOfThreads, int, 0, 64);
-  vtkGetMacro(NumberOfThreads, int);
-  vtkSetClampMacro(GeodesicMethod, int, EXACT, DIJKSTRA);
-  vtkGetMacro(GeodesicMethod, int);
-  void SetGeodesicMethodToExact() { this->SetGeodesicMethod(EXACT); }
-  void SetGeodesicMethodToHeat() { this->SetGeodesicMethod(HEAT); }
-  void SetGeodesicMethodToDijkstra() { this->SetGeodesicMethod(DIJKSTRA); }
-  /// Coarse proxy for large meshes (see vtkMeshSegFeaturePoints::ProxyFaces).
-  vtkSetClampMacro(ProxyFaces, int, 0, VTK_INT_MAX);
-  vtkGetMacro(ProxyFaces, int);
+  vtkMeshSegFeaturePointProperties();
+  vtkMeshSegNumberOfThreadsProperty();
   ///@}
 
   ///@{
-  /** Seeds (see vtkMeshSegSeedSelection; meshseg::SeedOptions). */
-  vtkSetClampMacro(MaximumNumberOfSeeds, int, 1, 1000);
-  vtkGetMacro(MaximumNumberOfSeeds, int);
-  vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(Radius, double);
-  vtkSetClampMacro(RadiusFactor, double, 0.0, 1.0);
-  vtkGetMacro(RadiusFactor, double);
-  vtkSetMacro(CentreRule, bool);
-  vtkGetMacro(CentreRule, bool);
-  vtkBooleanMacro(CentreRule, bool);
-  vtkSetClampMacro(NumberOfSampleSeeds, int, 0, 1000);
-  vtkGetMacro(NumberOfSampleSeeds, int);
-  vtkSetClampMacro(SmallComponentAreaFraction, double, 0.0, 0.99);
-  vtkGetMacro(SmallComponentAreaFraction, double);
+  /**
+   * Seeds: MaximumNumberOfSeeds, Radius, RadiusFactor, CenterRule (also
+   * CentreRule), NumberOfSampleSeeds and SmallComponentAreaFraction, the
+   * properties of vtkMeshSegSeedSelection.
+   */
+  vtkMeshSegSeedProperties();
   /** Seeds given by point id instead of selected (with those of port 1). */
   void AddSeedId(vtkIdType id);
   void RemoveAllSeedIds();
@@ -138,74 +116,14 @@ public:
   ///@}
 
   ///@{
-  /** Segmentation (see vtkMeshSegSegmentation; meshseg::SegmentationOptions). */
-  vtkSetClampMacro(PathMode, int, SHORTEST_PATH_THEN_COST, COST_AS_EDGE_WEIGHT);
-  vtkGetMacro(PathMode, int);
-  void SetPathModeToShortestPathThenCost() { this->SetPathMode(SHORTEST_PATH_THEN_COST); }
-  void SetPathModeToCostAsEdgeWeight() { this->SetPathMode(COST_AS_EDGE_WEIGHT); }
-  vtkSetClampMacro(LengthTerm, int, PRINTED, SCALED_EDGE_LENGTH);
-  vtkGetMacro(LengthTerm, int);
-  void SetLengthTermToPrinted() { this->SetLengthTerm(PRINTED); }
-  void SetLengthTermToScaledEdgeLength() { this->SetLengthTerm(SCALED_EDGE_LENGTH); }
-  vtkSetClampMacro(ConvexityTest, int, MEAN_CURVATURE, DIHEDRAL_ANGLE);
-  vtkGetMacro(ConvexityTest, int);
-  void SetConvexityTestToMeanCurvature() { this->SetConvexityTest(MEAN_CURVATURE); }
-  void SetConvexityTestToShapeIndex() { this->SetConvexityTest(SHAPE_INDEX); }
-  void SetConvexityTestToDihedralAngle() { this->SetConvexityTest(DIHEDRAL_ANGLE); }
-  vtkSetClampMacro(ConvexLengthWeight, double, 0.0, 100.0);
-  vtkGetMacro(ConvexLengthWeight, double);
-  vtkSetClampMacro(ConvexAngleWeight, double, 0.0, 100.0);
-  vtkGetMacro(ConvexAngleWeight, double);
-  vtkSetClampMacro(ConcaveLengthWeight, double, 0.0, 100.0);
-  vtkGetMacro(ConcaveLengthWeight, double);
-  vtkSetClampMacro(ConcaveAngleWeight, double, 0.0, 100.0);
-  vtkGetMacro(ConcaveAngleWeight, double);
-  vtkSetClampMacro(CurvatureWeight, double, 0.0, 100.0);
-  vtkGetMacro(CurvatureWeight, double);
-  vtkSetClampMacro(MinimumSegmentAreaFraction, double, 0.0, 0.5);
-  vtkGetMacro(MinimumSegmentAreaFraction, double);
-  vtkSetClampMacro(ConcaveCreaseFactor, double, 0.0, 1000.0);
-  vtkGetMacro(ConcaveCreaseFactor, double);
-  vtkSetClampMacro(MergeConcavityThreshold, double, 0.0, 3.2);
-  vtkGetMacro(MergeConcavityThreshold, double);
-  vtkSetClampMacro(MergeNeckRatio, double, 0.0, 1000.0);
-  vtkGetMacro(MergeNeckRatio, double);
-  ///@}
-
-  ///@{
   /**
-   * How far from a boundary its bend is measured in that merge, as a
-   * fraction of the square root of the connected component's area (0: the
-   * faces around each boundary edge only, whose reach shrinks on finer
-   * meshes; up to 0.5). Meaning and default:
-   * meshseg::SegmentationOptions::MergeBendRadius.
+   * Segmentation: PathMode, LengthTerm, ConvexityTest, the five weights,
+   * MinimumSegmentAreaFraction, ConcaveCreaseFactor, the merge hierarchy's
+   * MergeConcavityThreshold, MergeNeckRatio, MergeBendRadius and
+   * MergeHollowConvexity, and BoundaryRefinementRings: the properties of
+   * vtkMeshSegSegmentation, with their ranges and defaults.
    */
-  vtkSetClampMacro(MergeBendRadius, double, 0.0, 0.5);
-  vtkGetMacro(MergeBendRadius, double);
-  ///@}
-
-  ///@{
-  /**
-   * At the automatic cut of that merge, a segment that curves outward less
-   * than this times the square root of its area (its convex bend: length
-   * times dihedral angle over its convex inner edges) is hollow, no part (a
-   * cup's floor, a pocket's bottom), and joins its least concave neighbour
-   * first (0: off; up to 100). Meaning and default:
-   * meshseg::SegmentationOptions::MergeHollowConvexity.
-   */
-  vtkSetClampMacro(MergeHollowConvexity, double, 0.0, 100.0);
-  vtkGetMacro(MergeHollowConvexity, double);
-  ///@}
-
-  ///@{
-  /**
-   * Beyond the paper: each boundary between two segments moves to the
-   * minimum cut (short, along concave creases) of the faces within this
-   * many face rings of it; 0 off, up to 100, default 4. Meaning:
-   * meshseg::SegmentationOptions::BoundaryRefinementRings.
-   */
-  vtkSetClampMacro(BoundaryRefinementRings, int, 0, 100);
-  vtkGetMacro(BoundaryRefinementRings, int);
+  vtkMeshSegSegmentationProperties();
   ///@}
 
   ///@{
@@ -275,37 +193,14 @@ protected:
 
   // Zero until the constructor sets the core's defaults (the setters it
   // calls compare with the current value).
-  int NumberOfRings = 0;
-  bool FitLinearTerms = false;
+  vtkMeshSegCurvatureMembers();
   bool GenerateSegmentBlocks = false;
-  int FeaturePointMode = 0;
-  int NumberOfSamples = 0;
-  int ProxyFaces = 0;
+  vtkMeshSegFeaturePointMembers();
   int NumberOfThreads = 0;
-  int GeodesicMethod = 0;
-  int MaximumNumberOfSeeds = 0;
-  double Radius = 0.0;
-  double RadiusFactor = 0.0;
-  bool CentreRule = false;
-  int NumberOfSampleSeeds = 0;
-  double SmallComponentAreaFraction = 0.0;
+  vtkMeshSegSeedMembers();
   int SmoothingIterations = -1;
   std::vector<vtkIdType> SeedIds;
-  int PathMode = 0;
-  int LengthTerm = 0;
-  int ConvexityTest = 0;
-  double ConvexLengthWeight = 0.0;
-  double ConvexAngleWeight = 0.0;
-  double ConcaveLengthWeight = 0.0;
-  double ConcaveAngleWeight = 0.0;
-  double CurvatureWeight = 0.0;
-  double MinimumSegmentAreaFraction = 0.0;
-  double ConcaveCreaseFactor = 0.0;
-  double MergeConcavityThreshold = 0.0;
-  double MergeNeckRatio = 0.0;
-  double MergeBendRadius = 0.0;
-  double MergeHollowConvexity = 0.0;
-  int BoundaryRefinementRings = 0;
+  vtkMeshSegSegmentationMembers();
   int NumberOfSegments = 0;
 
 private:

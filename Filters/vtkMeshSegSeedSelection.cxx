@@ -166,10 +166,7 @@ void vtkMeshSegSeedSelection::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   vtkMeshSegInternal::PrintSeedOptions(this, os, indent);
-  os << indent << "FeaturePointMode: " << GetFeaturePointModeName(this->FeaturePointMode) << "\n";
-  os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
-  os << indent << "ProxyFaces: " << this->ProxyFaces << "\n";
-  os << indent << "GeodesicMethod: " << GetGeodesicMethodName(this->GeodesicMethod) << "\n";
+  vtkMeshSegInternal::PrintFeaturePointOptions(this, "FeaturePointMode", this->FeaturePointMode, os, indent);
   os << indent << "SeedIds:";
   for (vtkIdType id : this->SeedIds)
   {

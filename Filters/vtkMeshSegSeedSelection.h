@@ -43,6 +43,7 @@
 
 #include "MeshSegFiltersModule.h" // for export macro
 #include "vtkMeshSegMeshAlgorithm.h"
+#include "vtkMeshSegPropertyMacros.h" // for the properties
 
 #include <vector> // for std::vector
 
@@ -56,51 +57,46 @@ public:
   ///@{
   /**
    * Upper limit of the number of automatic seeds (all components together),
-   * 1 to 1000. Meaning and default: meshseg::SeedOptions::MaximumNumberOfSeeds.
+   * 1 to 1000. Default 10. Meaning: meshseg::SeedOptions::MaximumNumberOfSeeds.
    */
-  vtkSetClampMacro(MaximumNumberOfSeeds, int, 1, 1000);
-  vtkGetMacro(MaximumNumberOfSeeds, int);
+  vtkMeshSegMaximumNumberOfSeedsProperty();
   ///@}
 
   ///@{
   /**
    * The filter radius R of eq. 6 as an absolute length; 0: use RadiusFactor.
-   * Default: meshseg::SeedOptions::Radius.
+   * Default 0. Meaning: meshseg::SeedOptions::Radius.
    */
-  vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(Radius, double);
+  vtkMeshSegRadiusProperty();
   ///@}
 
   ///@{
   /**
    * When Radius is 0, R = RadiusFactor times the size of the connected
    * component (twice the largest distance of its vertices from their
-   * area-weighted centroid), 0 to 1. Meaning and default:
+   * area-weighted centroid), 0 to 1. Default 0.1. Meaning:
    * meshseg::SeedOptions::RadiusFactor.
    */
-  vtkSetClampMacro(RadiusFactor, double, 0.0, 1.0);
-  vtkGetMacro(RadiusFactor, double);
+  vtkMeshSegRadiusFactorProperty();
   ///@}
 
   ///@{
   /**
-   * Add the centre as a seed when it lies in a part of its own. Default:
-   * meshseg::SeedOptions::CentreRule.
+   * Add the center as a seed when it lies in a part of its own. Default on.
+   * Meaning: meshseg::SeedOptions::CentreRule. CentreRule is the same
+   * property under the name it had first.
    */
-  vtkSetMacro(CentreRule, bool);
-  vtkGetMacro(CentreRule, bool);
-  vtkBooleanMacro(CentreRule, bool);
+  vtkMeshSegCenterRuleProperty();
   ///@}
 
   ///@{
   /**
    * Beyond the paper: farthest-point samples added after the paper's seeds,
    * 0 (the paper's seeds only) to 1000, so that the segmentation starts from
-   * an over-segmentation that its merge hierarchy reduces. Default:
-   * meshseg::SeedOptions::NumberOfSampleSeeds.
+   * an over-segmentation that its merge hierarchy reduces. Default 32.
+   * Meaning: meshseg::SeedOptions::NumberOfSampleSeeds.
    */
-  vtkSetClampMacro(NumberOfSampleSeeds, int, 0, 1000);
-  vtkGetMacro(NumberOfSampleSeeds, int);
+  vtkMeshSegNumberOfSampleSeedsProperty();
   ///@}
 
   ///@{
@@ -110,11 +106,10 @@ public:
    * component), except that a component with less than this fraction of
    * the mesh's area (the eyes and buttons of a character, the debris of a
    * scan) gets exactly one seed, so one segment. 0 to 0.99; 0: every
-   * component is segmented. Default:
-   * meshseg::SeedOptions::SmallComponentAreaFraction (0.01).
+   * component is segmented. Default 0.01. Meaning:
+   * meshseg::SeedOptions::SmallComponentAreaFraction.
    */
-  vtkSetClampMacro(SmallComponentAreaFraction, double, 0.0, 0.99);
-  vtkGetMacro(SmallComponentAreaFraction, double);
+  vtkMeshSegSmallComponentAreaFractionProperty();
   ///@}
 
   ///@{
@@ -122,23 +117,12 @@ public:
    * How AverageGeodesicDistance / FeaturePoint are computed when the input
    * lacks them (see vtkMeshSegFeaturePoints): FeaturePointMode ALL or
    * SAMPLED, the number of samples, and the geodesic method EXACT, HEAT or
-   * DIJKSTRA (the shared enumerations of vtkMeshSegMeshAlgorithm). Defaults:
-   * meshseg::FeaturePointOptions.
+   * DIJKSTRA (the shared enumerations of vtkMeshSegMeshAlgorithm), and the
+   * coarse proxy for large meshes (ProxyFaces): the properties of
+   * vtkMeshSegFeaturePoints, its Mode named FeaturePointMode here, with
+   * their ranges and defaults (SAMPLED, 64, HEAT, 50000).
    */
-  vtkSetClampMacro(FeaturePointMode, int, ALL, SAMPLED);
-  vtkGetMacro(FeaturePointMode, int);
-  void SetFeaturePointModeToAll() { this->SetFeaturePointMode(ALL); }
-  void SetFeaturePointModeToSampled() { this->SetFeaturePointMode(SAMPLED); }
-  vtkSetClampMacro(NumberOfSamples, int, 1, 100000);
-  vtkGetMacro(NumberOfSamples, int);
-  vtkSetClampMacro(GeodesicMethod, int, EXACT, DIJKSTRA);
-  vtkGetMacro(GeodesicMethod, int);
-  void SetGeodesicMethodToExact() { this->SetGeodesicMethod(EXACT); }
-  void SetGeodesicMethodToHeat() { this->SetGeodesicMethod(HEAT); }
-  void SetGeodesicMethodToDijkstra() { this->SetGeodesicMethod(DIJKSTRA); }
-  /// Coarse proxy for large meshes (see vtkMeshSegFeaturePoints::ProxyFaces).
-  vtkSetClampMacro(ProxyFaces, int, 0, VTK_INT_MAX);
-  vtkGetMacro(ProxyFaces, int);
+  vtkMeshSegFeaturePointProperties();
   ///@}
 
   ///@{
@@ -170,16 +154,8 @@ protected:
 
   // Zero until the constructor sets the core's defaults (the setters it
   // calls compare with the current value).
-  int MaximumNumberOfSeeds = 0;
-  double Radius = 0.0;
-  double RadiusFactor = 0.0;
-  bool CentreRule = false;
-  int NumberOfSampleSeeds = 0;
-  double SmallComponentAreaFraction = 0.0;
-  int FeaturePointMode = 0;
-  int NumberOfSamples = 0;
-  int ProxyFaces = 0;
-  int GeodesicMethod = 0;
+  vtkMeshSegSeedMembers();
+  vtkMeshSegFeaturePointMembers();
   std::vector<vtkIdType> SeedIds;
 
 private:

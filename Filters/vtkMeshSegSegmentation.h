@@ -17,23 +17,34 @@
  * differ, the label of the vertex with the least cost); a polygon that had to
  * be triangulated takes the label covering most of its area.
  *
- * The paper leaves several points open; each is a property, the default being
- * the setting measured best on the Princeton benchmark (see
- * meshseg/Segmentation.h for the measurements): PathMode, LengthTerm,
- * ConvexityTest, and two additions beyond the paper (ConcaveCreaseFactor,
- * MergeConcavityThreshold; 0 disables them).
+ * The paper leaves several points open; each is a property whose default
+ * is the setting measured best on the Princeton benchmark (the measurements
+ * are in Documentation/PaperMapping.md): PathMode, LengthTerm and
+ * ConvexityTest. Beyond the paper, each switchable (0 turns it off):
+ * ConcaveCreaseFactor, a merge hierarchy of the fine segments
+ * (MergeConcavityThreshold with its neck guard MergeNeckRatio, the bend's
+ * reach MergeBendRadius and the hollow segments MergeHollowConvexity), an
+ * exact count (NumberOfSegments) and the boundary refinement
+ * (BoundaryRefinementRings).
  *
  * Input: a surface mesh carrying the point array `SeedId` (from
  * vtkMeshSegSeedSelection: -1 for non-seeds, 0..k-1 for seeds) and, ideally,
  * the curvature arrays of vtkMeshSegCurvatures (computed here when absent).
  * Polygons are triangulated internally; the output keeps the input's cells.
  *
- * Output: the input (shallow copy, every array passed through) with point
- * and cell arrays `SegmentId` (int; the cell array is the active scalars;
- * vertex and line cells get -1), the point array `SegmentCost` (D of each
- * vertex's assignment) and field data `NumberOfSegments`. Each connected
- * component is segmented on its own; a component without a seed is one
- * segment.
+ * Output: the input (shallow copy, every array passed through) with
+ * - point and cell arrays `SegmentId` (int, 0..k-1; the cell array is the
+ *   active scalars; vertex and line cells, and points of no face, get -1);
+ * - the point array `SegmentCost` (D of each vertex's assignment);
+ * - the merge hierarchy: the cell array `FineSegmentId` (the fine segment
+ *   of each face, before any merge), the field arrays `SegmentMerges` (one
+ *   tuple per merge, components Into and From, fine segment ids, in merge
+ *   order), `SegmentMergeScores` (the score of each merge) and
+ *   `AutomaticNumberOfSegments` (the count of the automatic cut), so that
+ *   any count of segments is a cut of one run;
+ * - field data `NumberOfSegments`.
+ * Each connected component is segmented on its own; a component without a
+ * seed is one segment.
  *
  * @sa vtkMeshSegSeedSelection vtkMeshSegPointGuidedSegmentation
  */
@@ -42,6 +53,7 @@
 
 #include "MeshSegFiltersModule.h" // for export macro
 #include "vtkMeshSegMeshAlgorithm.h"
+#include "vtkMeshSegPropertyMacros.h" // for the properties
 
 class MESHSEGFILTERS_EXPORT vtkMeshSegSegmentation : public vtkMeshSegMeshAlgorithm
 {
@@ -52,84 +64,80 @@ public:
 
   ///@{
   /**
-   * How the path of eq. 10 is chosen (shared enumeration PathModes).
-   * Meaning and default: meshseg::SegmentationOptions::Path.
+   * How the path of eq. 10 is chosen (shared enumeration PathModes):
+   * SHORTEST_PATH_THEN_COST (the paper) or COST_AS_EDGE_WEIGHT. Default
+   * COST_AS_EDGE_WEIGHT. Meaning: meshseg::SegmentationOptions::Path.
    */
-  vtkSetClampMacro(PathMode, int, SHORTEST_PATH_THEN_COST, COST_AS_EDGE_WEIGHT);
-  vtkGetMacro(PathMode, int);
-  void SetPathModeToShortestPathThenCost() { this->SetPathMode(SHORTEST_PATH_THEN_COST); }
-  void SetPathModeToCostAsEdgeWeight() { this->SetPathMode(COST_AS_EDGE_WEIGHT); }
+  vtkMeshSegPathModeProperty();
   ///@}
 
   ///@{
   /**
-   * Which length term (eq. 11) is used (shared enumeration LengthTerms).
-   * Meaning and default: meshseg::SegmentationOptions::Length.
+   * Which length term (eq. 11) is used (shared enumeration LengthTerms):
+   * PRINTED or SCALED_EDGE_LENGTH. Default SCALED_EDGE_LENGTH. Meaning:
+   * meshseg::SegmentationOptions::Length.
    */
-  vtkSetClampMacro(LengthTerm, int, PRINTED, SCALED_EDGE_LENGTH);
-  vtkGetMacro(LengthTerm, int);
-  void SetLengthTermToPrinted() { this->SetLengthTerm(PRINTED); }
-  void SetLengthTermToScaledEdgeLength() { this->SetLengthTerm(SCALED_EDGE_LENGTH); }
+  vtkMeshSegLengthTermProperty();
   ///@}
 
   ///@{
   /**
    * What makes an edge convex for the choice of w1, w2 (shared enumeration
-   * ConvexityTests). Meaning and default:
-   * meshseg::SegmentationOptions::Convexity.
+   * ConvexityTests): MEAN_CURVATURE, SHAPE_INDEX or DIHEDRAL_ANGLE. Default
+   * DIHEDRAL_ANGLE. Meaning: meshseg::SegmentationOptions::Convexity.
    */
-  vtkSetClampMacro(ConvexityTest, int, MEAN_CURVATURE, DIHEDRAL_ANGLE);
-  vtkGetMacro(ConvexityTest, int);
-  void SetConvexityTestToMeanCurvature() { this->SetConvexityTest(MEAN_CURVATURE); }
-  void SetConvexityTestToShapeIndex() { this->SetConvexityTest(SHAPE_INDEX); }
-  void SetConvexityTestToDihedralAngle() { this->SetConvexityTest(DIHEDRAL_ANGLE); }
+  vtkMeshSegConvexityTestProperty();
   ///@}
 
   ///@{
   /**
-   * The weights of eq. 10, each 0 to 100: w1 and w2 for convex edges, w1 and
-   * w2 for the other edges, and w3. Meanings and defaults (measured against
-   * the paper's ranges): meshseg::SegmentationOptions::ConvexLengthWeight and
-   * the fields after it.
+   * The weights of eq. 10, each 0 to 100: w1 and w2 for convex edges
+   * (default 0.01 each), w1 and w2 for the other edges (default 0.4 each),
+   * and w3 (default 0.01). Meanings: meshseg::SegmentationOptions::
+   * ConvexLengthWeight and the fields after it.
    */
-  vtkSetClampMacro(ConvexLengthWeight, double, 0.0, 100.0);
-  vtkGetMacro(ConvexLengthWeight, double);
-  vtkSetClampMacro(ConvexAngleWeight, double, 0.0, 100.0);
-  vtkGetMacro(ConvexAngleWeight, double);
-  vtkSetClampMacro(ConcaveLengthWeight, double, 0.0, 100.0);
-  vtkGetMacro(ConcaveLengthWeight, double);
-  vtkSetClampMacro(ConcaveAngleWeight, double, 0.0, 100.0);
-  vtkGetMacro(ConcaveAngleWeight, double);
-  vtkSetClampMacro(CurvatureWeight, double, 0.0, 100.0);
-  vtkGetMacro(CurvatureWeight, double);
+  vtkMeshSegWeightProperty(ConvexLengthWeight);
+  vtkMeshSegWeightProperty(ConvexAngleWeight);
+  vtkMeshSegWeightProperty(ConcaveLengthWeight);
+  vtkMeshSegWeightProperty(ConcaveAngleWeight);
+  vtkMeshSegWeightProperty(CurvatureWeight);
   ///@}
 
   ///@{
   /**
    * Segments below this fraction of their component's area are merged into
-   * a neighbour, 0 (off) to 0.5. Meaning and default:
+   * a neighbour, 0 (off) to 0.5. Default 0.005. Meaning:
    * meshseg::SegmentationOptions::MinimumSegmentAreaFraction.
    */
-  vtkSetClampMacro(MinimumSegmentAreaFraction, double, 0.0, 0.5);
-  vtkGetMacro(MinimumSegmentAreaFraction, double);
+  vtkMeshSegMinimumSegmentAreaFractionProperty();
   ///@}
 
   ///@{
   /**
-   * Beyond the paper: the extra cost factor of concave creases (0 off, up to
-   * 1000); the concavity (radians, 0 off, up to 3.2) below which the shared
-   * boundary of two segments makes them merge; and the neck guard of that
-   * merge: a boundary shorter than MergeNeckRatio times the square root of
-   * the smaller segment's area merges last (0 off, up to 1000). Meanings
-   * and defaults: meshseg::SegmentationOptions::ConcaveCreaseFactor,
-   * MergeConcavityThreshold and MergeNeckRatio.
+   * Beyond the paper: the extra cost factor of concave creases, 0 (off,
+   * the default) to 1000. Meaning:
+   * meshseg::SegmentationOptions::ConcaveCreaseFactor.
    */
-  vtkSetClampMacro(ConcaveCreaseFactor, double, 0.0, 1000.0);
-  vtkGetMacro(ConcaveCreaseFactor, double);
-  vtkSetClampMacro(MergeConcavityThreshold, double, 0.0, 3.2);
-  vtkGetMacro(MergeConcavityThreshold, double);
-  vtkSetClampMacro(MergeNeckRatio, double, 0.0, 1000.0);
-  vtkGetMacro(MergeNeckRatio, double);
+  vtkMeshSegConcaveCreaseFactorProperty();
+  ///@}
+
+  ///@{
+  /**
+   * Beyond the paper: the concavity (radians, 0 off, up to 3.2) below which
+   * the shared boundary of two segments makes them merge. Default 0.08.
+   * Meaning: meshseg::SegmentationOptions::MergeConcavityThreshold.
+   */
+  vtkMeshSegMergeConcavityThresholdProperty();
+  ///@}
+
+  ///@{
+  /**
+   * The neck guard of that merge: a boundary shorter than MergeNeckRatio
+   * times the square root of the smaller segment's area merges last, 0
+   * (off) to 1000. Default 1.8. Meaning:
+   * meshseg::SegmentationOptions::MergeNeckRatio.
+   */
+  vtkMeshSegMergeNeckRatioProperty();
   ///@}
 
   ///@{
@@ -137,11 +145,10 @@ public:
    * How far from a boundary its bend is measured in that merge, as a
    * fraction of the square root of the connected component's area (0: the
    * faces around each boundary edge only, whose reach shrinks on finer
-   * meshes; up to 0.5). Meaning and default:
+   * meshes; up to 0.5). Default 0.01. Meaning:
    * meshseg::SegmentationOptions::MergeBendRadius.
    */
-  vtkSetClampMacro(MergeBendRadius, double, 0.0, 0.5);
-  vtkGetMacro(MergeBendRadius, double);
+  vtkMeshSegMergeBendRadiusProperty();
   ///@}
 
   ///@{
@@ -150,22 +157,20 @@ public:
    * than this times the square root of its area (its convex bend: length
    * times dihedral angle over its convex inner edges) is hollow, no part (a
    * cup's floor, a pocket's bottom), and joins its least concave neighbour
-   * first (0: off; up to 100). Meaning and default:
+   * first (0: off; up to 100). Default 1.5. Meaning:
    * meshseg::SegmentationOptions::MergeHollowConvexity.
    */
-  vtkSetClampMacro(MergeHollowConvexity, double, 0.0, 100.0);
-  vtkGetMacro(MergeHollowConvexity, double);
+  vtkMeshSegMergeHollowConvexityProperty();
   ///@}
 
   ///@{
   /**
    * Beyond the paper: each boundary between two segments moves to the
    * minimum cut (short, along concave creases) of the faces within this
-   * many face rings of it; 0 off, up to 100, default 4. Meaning:
+   * many face rings of it; 0 off, up to 100. Default 4. Meaning:
    * meshseg::SegmentationOptions::BoundaryRefinementRings.
    */
-  vtkSetClampMacro(BoundaryRefinementRings, int, 0, 100);
-  vtkGetMacro(BoundaryRefinementRings, int);
+  vtkMeshSegBoundaryRefinementRingsProperty();
   ///@}
 
   ///@{
@@ -173,10 +178,9 @@ public:
    * The number of segments, 0 (default: automatic) to 10000. K > 0 gives
    * exactly max(K, number of connected components) segments (each
    * component gets its share), as long as the seeds grew that many fine
-   * segments: a cut of the merge hierarchy, which the output holds in the
-   * field arrays SegmentMerges and SegmentMergeScores (any other count is a
-   * cut of the same hierarchy, see FineSegmentId). Meaning:
-   * meshseg::SegmentationOptions::NumberOfSegments.
+   * segments: a cut of the merge hierarchy, which the output holds (any
+   * other count is a cut of the same hierarchy, see FineSegmentId and
+   * SegmentMerges). Meaning: meshseg::SegmentationOptions::NumberOfSegments.
    */
   vtkSetClampMacro(NumberOfSegments, int, 0, 10000);
   vtkGetMacro(NumberOfSegments, int);
@@ -198,21 +202,7 @@ protected:
 
   // Zero until the constructor sets the core's defaults (the setters it
   // calls compare with the current value).
-  int PathMode = 0;
-  int LengthTerm = 0;
-  int ConvexityTest = 0;
-  double ConvexLengthWeight = 0.0;
-  double ConvexAngleWeight = 0.0;
-  double ConcaveLengthWeight = 0.0;
-  double ConcaveAngleWeight = 0.0;
-  double CurvatureWeight = 0.0;
-  double MinimumSegmentAreaFraction = 0.0;
-  double ConcaveCreaseFactor = 0.0;
-  double MergeConcavityThreshold = 0.0;
-  double MergeNeckRatio = 0.0;
-  double MergeBendRadius = 0.0;
-  double MergeHollowConvexity = 0.0;
-  int BoundaryRefinementRings = 0;
+  vtkMeshSegSegmentationMembers();
   int NumberOfSegments = 0;
 
 private:

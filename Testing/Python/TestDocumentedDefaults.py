@@ -7,6 +7,10 @@ compares each row with a newly constructed filter: Get<Property>() for the
 default (on/off, an enumeration name such as `HEAT`, a number or a quoted
 string) and Get<Property>MinValue/MaxValue() for a range "a–b" or "≥ a". The
 section of the abstract vtkMeshSegMeshAlgorithm is checked on every filter.
+
+Then the headers: each property a step filter declares with a macro of
+vtkMeshSegPropertyMacros.h, documented with "Default X." in the comment
+before it, has X as its default (on/off, an enumeration name or a number).
 """
 import math
 import os
@@ -93,6 +97,22 @@ with open(page, encoding="utf-8") as f:
 print("checked %d documented defaults and ranges in %d tables" % (checked, tables))
 assert tables >= 8, tables
 assert checked >= 110, checked
+
+# The defaults the headers state.
+header_checks = 0
+declaration = re.compile(r"/\*\*((?:(?!\*/).)*)\*/\s*vtkMeshSeg(\w+?)Property\((\w*)\);", re.S)
+for name in filters:
+    with open(os.path.join(root, "Filters", name + ".h"), encoding="utf-8") as f:
+        text = f.read()
+    for comment, macro, argument in declaration.findall(text):
+        stated = re.findall(r"Default (on|off|[A-Z_]{3,}|-?[\d.]+(?:e[+-]?\d+)?)[.,;)]", " ".join(comment.split()))
+        if len(stated) != 1:
+            continue
+        check_row(name, getattr(meshseg, name)(), argument or macro, stated[0].rstrip(".") if stated[0][0].isdigit()
+                  else ("`%s`" % stated[0] if stated[0].isupper() else stated[0]), "")
+        header_checks += 1
+print("checked %d defaults stated in the headers" % header_checks)
+assert header_checks >= 20, header_checks
 if failures:
     print("\n".join(failures))
     sys.exit(1)
