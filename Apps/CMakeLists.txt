@@ -6,7 +6,6 @@ add_executable(meshseg
   BenchmarkReport.cxx
   Evaluate.cxx
   MeshIO.cxx
-  PLYStrips.cxx
   Render.cxx
   Segment.cxx
   Split.cxx

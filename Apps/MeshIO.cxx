@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MeshIO.h"
 
-#include "PLYStrips.h"
-
 #include "Commands.h"
 
 #include "vtkMeshSegOFFReader.h"
+#include "vtkMeshSegPLYReader.h"
+#include "vtkMeshSegValidateMesh.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
@@ -19,7 +19,6 @@
 #include "vtkGenericDataObjectReader.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
-#include "vtkPLYReader.h"
 #include "vtkOBJWriter.h"
 #include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
@@ -66,17 +65,21 @@ struct ErrorCounter
   }
 };
 
+/// Runs `reader`, then checks what it returned (finite points, cells of
+/// the right sizes with point ids in range, arrays of the right lengths)
+/// before any filter reads it.
 vtkSmartPointer<vtkPolyData> RunReader(vtkAlgorithm* reader, const std::string& path, std::string& error)
 {
   std::string message;
-  auto* out = RunAlgorithm(reader, message) ? vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0)) : nullptr;
-  if (!out)
+  vtkNew<vtkMeshSegValidateMesh> validate;
+  validate->SetInputConnection(reader->GetOutputPort());
+  if (!RunAlgorithm(reader, message) || !RunAlgorithm(validate, message))
   {
     error = "cannot read '" + path + "': " + message;
     return nullptr;
   }
   vtkSmartPointer<vtkPolyData> mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->ShallowCopy(out);
+  mesh->ShallowCopy(validate->GetOutput());
   return mesh;
 }
 } // namespace
@@ -179,28 +182,20 @@ std::string Extension(const std::string& path)
 
 namespace
 {
-/// VTK's PLY reader for faces in a `face` element, the strips reader for a
-/// `tristrips` element; any other file is refused with what it holds.
+/// vtkMeshSegPLYReader (faces and triangle strips); a file without either
+/// is refused with what it holds.
 vtkSmartPointer<vtkPolyData> ReadPLY(const std::string& path, std::string& error)
 {
-  PLYHeader header;
-  if (!ReadPLYHeader(path, header, error))
+  vtkNew<vtkMeshSegPLYReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkSmartPointer<vtkPolyData> mesh = RunReader(reader, path, error);
+  if (mesh && mesh->GetNumberOfPolys() == 0 && mesh->GetNumberOfPoints() > 0)
   {
+    error = "'" + path + "' has no faces: its elements are " + reader->GetElementSummary() +
+      "; faces are read from an element 'face' or 'tristrips'";
     return nullptr;
   }
-  if (header.Find("face"))
-  {
-    vtkNew<vtkPLYReader> r;
-    r->SetFileName(path.c_str());
-    return RunReader(r, path, error);
-  }
-  if (header.Find("tristrips"))
-  {
-    return ReadPLYTriangleStrips(path, header, error);
-  }
-  error = "'" + path + "' has no faces: its elements are " + header.Describe() +
-    "; faces are read from an element 'face' or 'tristrips'";
-  return nullptr;
+  return mesh;
 }
 }
 

@@ -12,24 +12,30 @@ set(classes
   vtkMeshSegGeodesicDistance
   vtkMeshSegMeshAlgorithm
   vtkMeshSegOFFReader
+  vtkMeshSegPLYReader
   vtkMeshSegPointGuidedSegmentation
   vtkMeshSegSeedSelection
   vtkMeshSegSegmentColors
   vtkMeshSegSegmentation
   vtkMeshSegSegmentationMetrics
   vtkMeshSegSplitSegments
+  vtkMeshSegValidateMesh
   )
 list(TRANSFORM classes PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
 
 # Private helpers, not wrapped, one concern each: conversion to the core's
 # mesh, the mesh-to-input mapping of results, the output arrays, the shared
-# filter glue (ports, progress, options), the distributed (MPI) execution.
+# filter glue (ports, progress, options), the distributed (MPI) execution;
+# the PLY reader's header (VTK-free), value decoding (VTK-free) and data.
 set(private_names
   vtkMeshSegCoreMesh
   vtkMeshSegDistributedMesh
   vtkMeshSegFilterSupport
   vtkMeshSegInputMapping
   vtkMeshSegOutputArrays
+  vtkMeshSegPLYHeader
+  vtkMeshSegPLYMesh
+  vtkMeshSegPLYValues
   )
 set(private_sources ${private_names} vtkMeshSegDistributedMeshMerge)
 list(TRANSFORM private_sources PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")

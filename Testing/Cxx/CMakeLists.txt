@@ -3,6 +3,7 @@
 # Testing/Data/Baseline/<Test>.png; NO_VALID marks tests without an image.
 vtk_add_test_cxx(MeshSegFiltersCxxTests tests
   TestOFFReader.cxx,NO_VALID
+  TestPLYReader.cxx,NO_VALID
   TestGeometryFilters.cxx,NO_VALID
   TestSegmentationFilters.cxx,NO_VALID
   TestDistributedMesh.cxx,NO_VALID
