@@ -4,7 +4,9 @@
 // Segments many meshes, each in a process of its own (this tool's `segment`
 // command), up to N at a time: a mesh that fails or crashes is recorded and
 // the others go on. DIR gets <name>.vtp, <name>.seg, <name>.stats.json (the
-// mark of a finished mesh, so that a second run skips it) and summary.csv.
+// mark of a finished mesh, holding the options that made it: a second run
+// with the same options skips it, one with other options redoes it) and
+// summary.csv.
 #include "CommandLine.h"
 #include "Commands.h"
 #include "MeshIO.h"
@@ -47,6 +49,7 @@ struct Job
   std::uintmax_t Bytes = 0;
   std::string Status; ///< ok, skipped (done by an earlier run), failed
   std::string Error;
+  std::string Options; ///< the options that shaped the results
   long long Faces = -1;
   long long Segments = -1;
   double Seconds = 0.0;
@@ -125,13 +128,71 @@ double JsonNumber(const std::string& json, const std::string& key, double missin
   return at == std::string::npos ? missing : std::atof(json.c_str() + at + tag.size());
 }
 
-/// The counts and seconds of `job` from its `segment --stats` file.
+/// `text` as a JSON string, quotes included.
+std::string JsonString(const std::string& text)
+{
+  std::string quoted = "\"";
+  for (char c : text)
+  {
+    if (c == '"' || c == '\\')
+    {
+      quoted += '\\';
+    }
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+/// The options recorded in a stats file by RecordOptions; false when the
+/// file holds none (written by an older meshseg, or not by batch).
+bool JsonOptions(const std::string& json, std::string& options)
+{
+  const std::string tag = "{\"options\": \"";
+  if (json.compare(0, tag.size(), tag) != 0)
+  {
+    return false;
+  }
+  options.clear();
+  for (std::size_t i = tag.size(); i < json.size(); ++i)
+  {
+    if (json[i] == '"')
+    {
+      return true;
+    }
+    if (json[i] == '\\' && i + 1 < json.size())
+    {
+      ++i;
+    }
+    options += json[i];
+  }
+  return false;
+}
+
+/// The counts, seconds and options of `job` from its stats file.
 void ReadStats(Job& job, const std::string& statsFile)
 {
   const std::string json = ReadFile(statsFile);
   job.Faces = static_cast<long long>(JsonNumber(json, "faces", -1.0));
   job.Segments = static_cast<long long>(JsonNumber(json, "segments", -1.0));
   job.Seconds = JsonNumber(json, "total", 0.0);
+  JsonOptions(json, job.Options);
+}
+
+/// Puts `options` first in the one-object JSON file `path` (the output of
+/// `segment --stats`); false when it cannot be rewritten.
+bool RecordOptions(const std::string& path, const std::string& options)
+{
+  const std::string json = ReadFile(path);
+  const auto brace = json.find('{');
+  if (brace == std::string::npos)
+  {
+    return false;
+  }
+  const std::string rest = json.substr(brace + 1);
+  const bool empty = rest.find_first_not_of(" \n}") == std::string::npos;
+  std::ofstream os(path, std::ios::trunc);
+  os << "{\"options\": " << JsonString(options) << (empty ? "" : ", ") << rest;
+  return static_cast<bool>(os.flush());
 }
 
 /// The last non-empty line of `text`, without the tool's "meshseg: error: ".
@@ -221,10 +282,11 @@ pid_t Start(const std::string& self, const std::vector<std::string>& args, const
 void Finish(Job& job, const JobFiles& files, int status, double seconds)
 {
   job.Seconds = seconds;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && RecordOptions(files.PartialStats, job.Options))
   {
     ReadStats(job, files.PartialStats); // its own total, as a skipped mesh reports it on the next run
     job.Status = "ok";
+    // The rename marks the mesh finished: a run killed before it redoes the mesh.
     std::rename(files.PartialStats.c_str(), files.Stats.c_str());
     std::remove(files.Errors.c_str());
     return;
@@ -244,12 +306,12 @@ bool WriteSummary(const std::string& path, const std::vector<Job>& jobs)
   const std::string partial = path + ".partial";
   {
     std::ofstream os(partial);
-    os << "name,input,faces,segments,seconds,status,error\n";
+    os << "name,input,faces,segments,seconds,status,error,options\n";
     for (const Job& j : jobs)
     {
       os << CsvField(j.Name) << "," << CsvField(j.Input) << "," << (j.Faces >= 0 ? std::to_string(j.Faces) : "")
          << "," << (j.Segments >= 0 ? std::to_string(j.Segments) : "") << "," << FormatNumber(j.Seconds) << ","
-         << j.Status << "," << CsvField(j.Error) << "\n";
+         << j.Status << "," << CsvField(j.Error) << "," << CsvField(j.Options) << "\n";
     }
     if (!os.flush())
     {
@@ -266,8 +328,9 @@ CommandSpec BatchCommand()
     "segment many meshes, N at a time, resumable (--out DIR: meshes, labels, summary.csv)",
     "Each mesh (the files given, and the .off .ply .obj .stl .vtp .vtk files of the folders given) is\n"
     "segmented by `meshseg segment` in a process of its own; DIR gets <name>.vtp, <name>.seg,\n"
-    "<name>.stats.json and summary.csv (name, input, faces, segments, seconds, status, error). A mesh\n"
-    "whose results are newer than it is skipped unless --force (give --force after changing options).\n"
+    "<name>.stats.json (with the options used) and summary.csv (name, input, faces, segments, seconds,\n"
+    "status, error, options). A mesh whose results are newer than it and were made with the same\n"
+    "segment options (--split and its --format included) is skipped unless --force.\n"
     "A mesh that fails is recorded with its error and the others go on; the exit status is then 1.",
     JoinLists(
       OptionTable{
@@ -345,15 +408,35 @@ int CmdBatch(const Args& args)
     common.insert(common.end(), { "--threads", std::to_string(std::max(1u, cores / static_cast<unsigned>(parallel))) });
   }
 
-  // Skip what an earlier run finished; the rest, largest first, so that the
-  // last meshes to start are small ones.
+  // The options that shape the results, recorded beside each (--threads
+  // does not change them).
+  std::string options;
+  for (std::size_t a = 2; a < common.size(); ++a)
+  {
+    if (common[a] == "--threads" && a + 1 < common.size())
+    {
+      ++a;
+      continue;
+    }
+    options += (options.empty() ? "" : " ") + common[a];
+  }
+  if (opt.Has("--split"))
+  {
+    options += (options.empty() ? "" : " ") + std::string("--split --format ") + format;
+  }
+
+  // Skip what an earlier run finished with the same options; the rest,
+  // largest first, so that the last meshes to start are small ones.
   std::vector<std::size_t> todo;
   std::uintmax_t totalBytes = 0, doneBytes = 0;
   for (std::size_t i = 0; i < jobs.size(); ++i)
   {
     const JobFiles files(out, jobs[i].Name);
+    std::string recorded;
     const bool done = !opt.Has("--force") && fs::exists(files.Stats, ec) && fs::exists(files.Mesh, ec) &&
-      fs::exists(files.Labels, ec) && fs::last_write_time(files.Stats, ec) >= fs::last_write_time(jobs[i].Input, ec);
+      fs::exists(files.Labels, ec) && fs::last_write_time(files.Stats, ec) >= fs::last_write_time(jobs[i].Input, ec) &&
+      JsonOptions(ReadFile(files.Stats), recorded) && recorded == options;
+    jobs[i].Options = options;
     totalBytes += jobs[i].Bytes;
     if (done)
     {
@@ -378,7 +461,8 @@ int CmdBatch(const Args& args)
   auto fraction = [&]() { return totalBytes ? static_cast<double>(doneBytes) / static_cast<double>(totalBytes) : 0.0; };
   if (!quiet && !bar.Active() && finished > 0)
   {
-    std::cout << "skipping " << finished << " mesh" << (finished == 1 ? "" : "es") << " done by an earlier run (--force to redo)\n";
+    std::cout << "skipping " << finished << " mesh" << (finished == 1 ? "" : "es")
+              << " done by an earlier run with the same options (--force to redo)\n";
   }
   while (next < todo.size() || !running.empty())
   {

@@ -71,6 +71,36 @@ check(rc == 1 and "skipping 3 meshes" in out and all(rows[n]["status"] == "skipp
       and os.path.getmtime(os.path.join(out_dir, "cup.seg")) == stamp, "a second run skips the finished meshes")
 check(all(rows[n]["segments"] == summary(os.path.join(tmp, "out-2"))[n]["segments"] for n in good),
       "skipped meshes keep their counts in the summary")
+# Other options redo a mesh without --force; the same options again skip it.
+# The options are recorded in <name>.stats.json and in summary.csv.
+opt_dir = os.path.join(tmp, "out-options")
+animal = os.path.join(inputs, "animal.off")
+rc, out, err = run("batch", animal, "--out", opt_dir, "--quiet")
+first = labels(os.path.join(opt_dir, "animal.seg")) if rc == 0 else None
+check(rc == 0 and summary(opt_dir)["animal"]["options"] == "", "default options recorded as none: " + err.strip())
+rc, out, err = run("batch", animal, "--out", opt_dir, "--segments", "3", "--quiet")
+rows = summary(opt_dir)
+third = labels(os.path.join(opt_dir, "animal.seg")) if rc == 0 else None
+check(rc == 0 and rows["animal"]["status"] == "ok" and rows["animal"]["segments"] == "3" and
+      rows["animal"]["options"] == "--segments 3" and len(set(third or [])) == 3 and third != first,
+      "--segments 3 after a default run redoes the mesh, its labels change: %s %s" % (rows.get("animal"), err.strip()))
+with open(os.path.join(opt_dir, "animal.stats.json")) as f:
+    check('"options": "--segments 3"' in f.read(), "the options are in animal.stats.json")
+stamp = os.path.getmtime(os.path.join(opt_dir, "animal.seg"))
+rc, out, err = run("batch", animal, "--out", opt_dir, "--segments", "3", "--quiet")
+check(rc == 0 and summary(opt_dir)["animal"]["status"] == "skipped" and
+      os.path.getmtime(os.path.join(opt_dir, "animal.seg")) == stamp, "the same options again skip the mesh")
+rc, out, err = run("batch", animal, "--out", opt_dir, "--segments", "3", "--threads", "1", "--quiet")
+check(rc == 0 and summary(opt_dir)["animal"]["status"] == "skipped", "--threads does not count as an option")
+rc, out, err = run("batch", animal, "--out", opt_dir, "--quiet")
+check(rc == 0 and summary(opt_dir)["animal"]["status"] == "ok" and labels(os.path.join(opt_dir, "animal.seg")) == first,
+      "back to the default options: redone, the first run's labels")
+# A stats file without recorded options (an older meshseg's) is redone.
+with open(os.path.join(opt_dir, "animal.stats.json"), "w") as f:
+    f.write('{"faces": 1}\n')
+rc, out, err = run("batch", animal, "--out", opt_dir, "--quiet")
+check(rc == 0 and summary(opt_dir)["animal"]["status"] == "ok", "results without recorded options are redone")
+
 rc, out, err = run("batch", os.path.join(inputs, "cup.off"), "--out", out_dir, "--force", "--segments", "2")
 rows = summary(out_dir)
 check(rc == 0 and list(rows) == ["cup"] and rows["cup"]["status"] == "ok" and rows["cup"]["segments"] == "2",
