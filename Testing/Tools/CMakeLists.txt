@@ -24,3 +24,11 @@ add_test(NAME MeshSegTool-batch
           "$<TARGET_FILE:meshseg>" "${CMAKE_CURRENT_SOURCE_DIR}/../../Data"
           "${CMAKE_BINARY_DIR}/Testing/Temporary/batch")
 set_tests_properties(MeshSegTool-batch PROPERTIES LABELS "tool" PROCESSORS 2)
+
+# Seeded byte mutants of valid PLY files through `meshseg info`: status 0 or
+# 1, never a signal or a hang (mutants.py makes them).
+add_test(NAME MeshSegTool-mutants
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_mutants.py"
+          "$<TARGET_FILE:meshseg>" "${CMAKE_CURRENT_SOURCE_DIR}/../../Data"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary/mutants")
+set_tests_properties(MeshSegTool-mutants PROPERTIES LABELS "tool;robustness" TIMEOUT 120)
