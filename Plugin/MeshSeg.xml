@@ -24,6 +24,33 @@
                        file_description="OFF mesh (MeshSeg)" />
       </Hints>
     </SourceProxy>
+    <SourceProxy name="MeshSegPLYReader"
+                 class="vtkMeshSegPLYReader"
+                 label="MeshSeg PLY Reader">
+      <Documentation short_help="Reads a PLY mesh, checking the file first."
+                     long_help="Reads a PLY mesh (ascii or binary, faces or triangle strips) and refuses a damaged file with an error instead of crashing.">
+        Reads a PLY file (ascii, binary little or big endian; faces and
+        triangle strips) into polygonal data, in file order. Colours become
+        the arrays RGB or RGBA, nx ny nz the normals, other vertex and face
+        properties arrays of their own names. Element counts are checked
+        against the file's size and every vertex index against the vertex
+        count before the mesh is made, so a cut or corrupt file gives one
+        error naming the element and record and an empty output. Under MPI
+        the file is read once, by rank 0.
+      </Documentation>
+      <StringVectorProperty name="FileName"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            animateable="0"
+                            panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The PLY file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="ply PLY"
+                       file_description="PLY mesh, checked (MeshSeg)" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="meshseg_base">
     <!-- What every MeshSeg filter has (vtkMeshSegMeshAlgorithm): the Input

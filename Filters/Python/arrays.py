@@ -13,7 +13,8 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
-from .MeshSegFilters import vtkMeshSegOFFReader, vtkMeshSegPointGuidedSegmentation
+from .MeshSegFilters import (vtkMeshSegOFFReader, vtkMeshSegPLYReader, vtkMeshSegPointGuidedSegmentation,
+                             vtkMeshSegValidateMesh)
 
 Segmentation = collections.namedtuple("Segmentation", ["labels", "seeds", "stats"])
 Segmentation.__doc__ = """The result of meshseg.segment.
@@ -161,13 +162,15 @@ def segment(points, faces, **options):
 
 def read_polydata(path):
     """Reads a mesh (.off .ply .obj .stl .vtp .vtk) into a vtkPolyData, the
-    reader chosen by extension (for .off, vtkMeshSegOFFReader, as the tool)."""
+    reader chosen by extension as the tool does (vtkMeshSegOFFReader for
+    .off, vtkMeshSegPLYReader for .ply, VTK's readers for the others), then
+    checked by vtkMeshSegValidateMesh (finite points, cells of the right
+    sizes with point ids in range): a bad file raises RuntimeError."""
     from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
     from vtkmodules.vtkIOLegacy import vtkPolyDataReader
-    from vtkmodules.vtkIOPLY import vtkPLYReader
     from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
-    readers = {".off": vtkMeshSegOFFReader, ".ply": vtkPLYReader, ".obj": vtkOBJReader, ".stl": vtkSTLReader,
+    readers = {".off": vtkMeshSegOFFReader, ".ply": vtkMeshSegPLYReader, ".obj": vtkOBJReader, ".stl": vtkSTLReader,
                ".vtp": vtkXMLPolyDataReader, ".vtk": vtkPolyDataReader}
     ext = os.path.splitext(path)[1].lower()
     if ext not in readers:
@@ -181,7 +184,12 @@ def read_polydata(path):
     # for this rank's piece (the MeshSeg reader reads on rank 0 only).
     reader.UpdatePiece(0, 1, 0)
     errors.raise_if_any("cannot read %r" % path)
-    mesh = reader.GetOutput()
+    validate = vtkMeshSegValidateMesh()
+    validate.SetInputConnection(reader.GetOutputPort())
+    errors = _Errors(validate)
+    validate.UpdatePiece(0, 1, 0)
+    errors.raise_if_any("cannot read %r" % path)
+    mesh = validate.GetOutput()
     if mesh is None or mesh.GetNumberOfPoints() == 0:
         raise RuntimeError("cannot read %r: no points" % path)
     return mesh
@@ -191,8 +199,9 @@ def read_mesh(path):
     """Reads a mesh (.off .ply .obj .stl .vtp .vtk) into (points, faces):
     an (n, 3) float array and an (m, k) int array of vertex ids when every
     face has k corners, else a list of int arrays. Vertex and line cells are
-    not faces and are left out; triangle strips are refused (convert them with
-    `meshseg convert` first)."""
+    not faces and are left out; PLY triangle strips (element tristrips) are
+    read as triangles; triangle strip cells of other formats are refused
+    (convert them with `meshseg convert` first)."""
     mesh = read_polydata(path)
     if mesh.GetNumberOfStrips() > 0:
         raise ValueError("%r has triangle strips: convert it with `meshseg convert` first" % path)

@@ -7,6 +7,11 @@ if (MESHSEG_PVBATCH)
   set_tests_properties(MeshSegParaView-LoadPlugin PROPERTIES
     LABELS "paraview"
     ENVIRONMENT "MESHSEG_PLUGIN=${MESHSEG_PLUGIN_FILE};MESHSEG_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../Data;MESHSEG_TEMP_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary;${MESHSEG_PRELOAD_ENV}")
+  add_test(NAME MeshSegParaView-PLYReader
+    COMMAND "${MESHSEG_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPLYReader.py")
+  set_tests_properties(MeshSegParaView-PLYReader PROPERTIES
+    LABELS "paraview;robustness"
+    ENVIRONMENT "MESHSEG_PLUGIN=${MESHSEG_PLUGIN_FILE};MESHSEG_TEMP_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary;${MESHSEG_PRELOAD_ENV}")
   add_test(NAME MeshSegParaView-ProxyDefaults
     COMMAND "${MESHSEG_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestProxyDefaults.py")
   set_tests_properties(MeshSegParaView-ProxyDefaults PROPERTIES

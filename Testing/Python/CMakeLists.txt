@@ -7,7 +7,7 @@ set(_meshseg_py_env
   "MESHSEG_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../Data"
   "MESHSEG_TEMP_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary"
   ${MESHSEG_PRELOAD_ENV})
-foreach (_t IN ITEMS TestPythonImport TestSegmentationMetrics TestDocumentedDefaults)
+foreach (_t IN ITEMS TestPythonImport TestSegmentationMetrics TestDocumentedDefaults TestReadMesh)
   add_test(NAME MeshSegPython-${_t}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${_t}.py")
   set_tests_properties(MeshSegPython-${_t} PROPERTIES ENVIRONMENT "${_meshseg_py_env}" LABELS "python")
