@@ -4,7 +4,7 @@
 // error, an error code and an empty output, or gives a mesh whose counts are
 // the ones the file announces, whose cells are polygons with ids in range
 // and whose coordinates are finite.
-#include "FuzzSupport.h"
+#include "FuzzReaderChecks.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -84,25 +84,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
 
   vtkNew<vtkMeshSegOFFReader> reader;
-  reader->ReadFromInputStringOn();
-  reader->SetInputString(text);
-  int errors = 0;
+  if (!MeshSegFuzz::ReadChecked(reader.GetPointer(), text))
   {
-    MeshSegFuzz::ErrorWatcher watcher(reader);
-    reader->Update();
-    errors = watcher.Errors;
-  }
-  vtkPolyData* mesh = reader->GetOutput();
-  if (errors > 0)
-  {
-    MESHSEG_FUZZ_CHECK(reader->GetErrorCode() != vtkErrorCode::NoError,
-      "an error was reported without an error code");
-    MESHSEG_FUZZ_CHECK(mesh->GetNumberOfPoints() == 0 && mesh->GetNumberOfCells() == 0,
-      "an error was reported but the output is not empty");
     return 0;
   }
-  MESHSEG_FUZZ_CHECK(reader->GetErrorCode() == vtkErrorCode::NoError,
-    "an error code without an error event");
+  vtkPolyData* mesh = reader->GetOutput();
 
   long long nv = -1, nf = -1;
   MESHSEG_FUZZ_CHECK(AnnouncedCounts(text, nv, nf), "read, but the text announces no counts");
@@ -114,24 +100,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     MESHSEG_FUZZ_CHECK(mesh->GetPoints()->GetDataType() == VTK_DOUBLE, "points are not double");
   }
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    double p[3];
-    mesh->GetPoint(i, p);
-    MESHSEG_FUZZ_CHECK(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]),
-      "a coordinate is not finite");
-  }
-  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n = 0;
-    const vtkIdType* ids = nullptr;
-    it->GetCurrentCell(n, ids);
-    MESHSEG_FUZZ_CHECK(n >= 3, "a polygon with fewer than 3 vertices");
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      MESHSEG_FUZZ_CHECK(ids[k] >= 0 && ids[k] < np, "a vertex id out of range");
-    }
-  }
+  MeshSegFuzz::CheckFinitePolygons(mesh);
   return 0;
 }
