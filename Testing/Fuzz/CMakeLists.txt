@@ -2,8 +2,9 @@
 # libFuzzer targets (MESHSEG_ENABLE_FUZZING=ON, clang) or, in the other
 # builds, the same fuzz functions linked with a small replay main, run by CTest
 # on the committed corpus and regression inputs. See README.md here.
-set(meshseg_fuzz_targets FuzzOFFReader FuzzSegmentation)
+set(meshseg_fuzz_targets FuzzOFFReader FuzzPLYReader FuzzSegmentation)
 set(_meshseg_fuzz_names_FuzzOFFReader OFFReader)
+set(_meshseg_fuzz_names_FuzzPLYReader PLYReader)
 set(_meshseg_fuzz_names_FuzzSegmentation Segmentation)
 
 foreach (_t IN LISTS meshseg_fuzz_targets)
@@ -14,13 +15,13 @@ foreach (_t IN LISTS meshseg_fuzz_targets)
     "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${_t}")
   if (MESHSEG_ENABLE_FUZZING)
     set(_target ${_t})
-    add_executable(${_target} ${_t}.cxx FuzzSupport.h)
+    add_executable(${_target} ${_t}.cxx FuzzSupport.h FuzzReaderChecks.h)
     target_link_options(${_target} PRIVATE -fsanitize=fuzzer)
     # libFuzzer's -runs=0 runs the given inputs once and stops.
     set(_command ${_target} -runs=0 ${_inputs})
   else ()
     set(_target ${_t}Replay)
-    add_executable(${_target} ${_t}.cxx FuzzSupport.h FuzzReplayMain.cxx)
+    add_executable(${_target} ${_t}.cxx FuzzSupport.h FuzzReaderChecks.h FuzzReplayMain.cxx)
     set(_command ${_target} ${_inputs})
   endif ()
   target_link_libraries(${_target} PRIVATE
