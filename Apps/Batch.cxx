@@ -349,16 +349,14 @@ CommandSpec BatchCommand()
 int CmdBatch(const Args& args)
 {
   const CommandSpec command = BatchCommand();
-  Options opt(args, command.Options);
-  if (!opt.Error.empty())
+  int status = 0;
+  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, CommandNeeds::AnyNumber, { "--out" } });
+  if (!parsed)
   {
-    return Fail(opt.Error);
+    return status;
   }
+  const Options& opt = *parsed;
   const std::string out = opt.Get("--out");
-  if (opt.Positional.empty() || out.empty())
-  {
-    return UsageError(command);
-  }
   std::string error;
   std::optional<int> jobsOption, segments;
   if (!IntegerOption(opt, "--jobs", jobsOption, error) || !IntegerOption(opt, "--segments", segments, error))

@@ -241,15 +241,13 @@ int CmdBenchmark(const Args& args)
 {
   const auto start = Clock::now();
   const CommandSpec command = BenchmarkCommand();
-  Options opt(args, command.Options);
-  if (!opt.Error.empty())
+  int status = 0;
+  const std::optional<Options> parsed = ParseCommand(args, command, status);
+  if (!parsed)
   {
-    return Fail(opt.Error);
+    return status;
   }
-  if (opt.Positional.size() != 1)
-  {
-    return UsageError(command);
-  }
+  const Options& opt = *parsed;
   if (opt.Has("--seeds"))
   {
     return Fail("--seeds names vertices of one mesh: it cannot be used with benchmark");

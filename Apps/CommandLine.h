@@ -259,6 +259,44 @@ inline int UsageError(const CommandSpec& command)
     " --help lists the options)");
 }
 
+/// What a command needs of its arguments beyond its option table.
+struct CommandNeeds
+{
+  /// MaximumInputs of a command that takes any number of inputs.
+  static constexpr std::size_t AnyNumber = static_cast<std::size_t>(-1);
+
+  std::size_t MinimumInputs = 1; ///< positional arguments, at least
+  std::size_t MaximumInputs = 1; ///< and at most
+  std::vector<std::string> Required; ///< valued options that must be given ("--output")
+};
+
+/**
+ * Reads `args` with `command`'s option table. On an unknown or malformed
+ * option, or arguments that miss `needs`, prints the error (or the usage
+ * line), sets `status` to the exit status and returns nothing.
+ */
+inline std::optional<Options> ParseCommand(
+  const Args& args, const CommandSpec& command, int& status, const CommandNeeds& needs = {})
+{
+  Options opt(args, command.Options);
+  if (!opt.Error.empty())
+  {
+    status = Fail(opt.Error);
+    return std::nullopt;
+  }
+  bool complete = opt.Positional.size() >= needs.MinimumInputs && opt.Positional.size() <= needs.MaximumInputs;
+  for (const std::string& name : needs.Required)
+  {
+    complete = complete && !opt.Get(name).empty();
+  }
+  if (!complete)
+  {
+    status = UsageError(command);
+    return std::nullopt;
+  }
+  return opt;
+}
+
 inline std::string JsonEscape(const std::string& s)
 {
   std::string out;

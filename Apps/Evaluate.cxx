@@ -91,15 +91,13 @@ CommandSpec EvaluateCommand()
 int CmdEvaluate(const Args& args)
 {
   const CommandSpec command = EvaluateCommand();
-  Options opt(args, command.Options);
-  if (!opt.Error.empty())
+  int status = 0;
+  const std::optional<Options> parsed = ParseCommand(args, command, status, { 3, CommandNeeds::AnyNumber, {} });
+  if (!parsed)
   {
-    return Fail(opt.Error);
+    return status;
   }
-  if (opt.Positional.size() < 3)
-  {
-    return UsageError(command);
-  }
+  const Options& opt = *parsed;
   std::string error;
   auto mesh = ReadMesh(opt.Positional[0], error);
   if (!mesh)

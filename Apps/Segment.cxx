@@ -359,15 +359,17 @@ int Run(const Args& args, bool segment)
 {
   const auto start = Clock::now();
   const CommandSpec command = segment ? SegmentCommand() : SeedsCommand();
-  Options opt(args, command.Options);
-  if (!opt.Error.empty())
+  int status = 0;
+  const std::optional<Options> parsed = ParseCommand(args, command, status);
+  if (!parsed)
   {
-    return Fail(opt.Error);
+    return status;
   }
+  const Options& opt = *parsed;
   const std::string out = opt.Get("--output");
   const std::string labels = opt.Get("--labels");
   const std::string splitDir = opt.Get("--split");
-  if (opt.Positional.size() != 1 || (!segment && out.empty()) ||
+  if ((!segment && out.empty()) ||
     (segment && out.empty() && labels.empty() && splitDir.empty() && !opt.Has("--stats")))
   {
     return UsageError(command);

@@ -100,16 +100,14 @@ CommandSpec SplitCommand()
 int CmdSplit(const Args& args)
 {
   const CommandSpec command = SplitCommand();
-  Options opt(args, command.Options);
-  if (!opt.Error.empty())
+  int status = 0;
+  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, 1, { "--output" } });
+  if (!parsed)
   {
-    return Fail(opt.Error);
+    return status;
   }
+  const Options& opt = *parsed;
   const std::string dir = opt.Get("--output");
-  if (opt.Positional.size() != 1 || dir.empty())
-  {
-    return UsageError(command);
-  }
   std::string format, error;
   if (!PieceFormat(opt, format, error))
   {

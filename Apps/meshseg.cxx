@@ -58,6 +58,7 @@ using meshsegapp::Fail;
 using meshsegapp::JsonEscape;
 using meshsegapp::IntegerOption;
 using meshsegapp::Options;
+using meshsegapp::ParseCommand;
 using meshsegapp::ParseIdList;
 
 CommandSpec InfoCommand()
@@ -69,15 +70,13 @@ CommandSpec InfoCommand()
 int CmdInfo(const Args& args)
 {
   const CommandSpec command = InfoCommand();
-  Options opt(args, command.Options);
-  if (!opt.Error.empty())
+  int status = 0;
+  const std::optional<Options> parsed = ParseCommand(args, command, status);
+  if (!parsed)
   {
-    return Fail(opt.Error);
+    return status;
   }
-  if (opt.Positional.size() != 1)
-  {
-    return meshsegapp::UsageError(command);
-  }
+  const Options& opt = *parsed;
   std::string error;
   auto mesh = meshsegapp::ReadMesh(opt.Positional[0], error);
   if (!mesh)
@@ -133,16 +132,14 @@ CommandSpec ConvertCommand()
 int CmdConvert(const Args& args)
 {
   const CommandSpec command = ConvertCommand();
-  Options opt(args, command.Options);
-  if (!opt.Error.empty())
+  int status = 0;
+  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, 1, { "--output" } });
+  if (!parsed)
   {
-    return Fail(opt.Error);
+    return status;
   }
+  const Options& opt = *parsed;
   const std::string out = opt.Get("--output");
-  if (opt.Positional.size() != 1 || out.empty())
-  {
-    return meshsegapp::UsageError(command);
-  }
   std::string error;
   auto mesh = meshsegapp::ReadMesh(opt.Positional[0], error);
   if (!mesh || !meshsegapp::WriteMesh(mesh, out, error))
@@ -171,16 +168,14 @@ CommandSpec RenderCommand()
 int CmdRender(const Args& args)
 {
   const CommandSpec command = RenderCommand();
-  Options opt(args, command.Options);
-  if (!opt.Error.empty())
+  int status = 0;
+  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, 1, { "--output" } });
+  if (!parsed)
   {
-    return Fail(opt.Error);
+    return status;
   }
+  const Options& opt = *parsed;
   const std::string out = opt.Get("--output");
-  if (opt.Positional.size() != 1 || out.empty())
-  {
-    return meshsegapp::UsageError(command);
-  }
   meshsegapp::RenderOptions ro;
   ro.ArrayName = opt.Get("--array");
   ro.Categorical = opt.Has("--categorical");
@@ -223,16 +218,14 @@ CommandSpec GeodesicCommand()
 int CmdGeodesic(const Args& args)
 {
   const CommandSpec command = GeodesicCommand();
-  Options opt(args, command.Options);
-  if (!opt.Error.empty())
+  int status = 0;
+  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, 1, { "--output", "--source" } });
+  if (!parsed)
   {
-    return Fail(opt.Error);
+    return status;
   }
+  const Options& opt = *parsed;
   const std::string out = opt.Get("--output");
-  if (opt.Positional.size() != 1 || out.empty() || !opt.Has("--source"))
-  {
-    return meshsegapp::UsageError(command);
-  }
   std::vector<long long> ids;
   if (!ParseIdList(opt.Get("--source"), ids))
   {
@@ -292,16 +285,14 @@ CommandSpec CurvatureCommand()
 int CmdCurvature(const Args& args)
 {
   const CommandSpec command = CurvatureCommand();
-  Options opt(args, command.Options);
-  if (!opt.Error.empty())
+  int status = 0;
+  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, 1, { "--output" } });
+  if (!parsed)
   {
-    return Fail(opt.Error);
+    return status;
   }
+  const Options& opt = *parsed;
   const std::string out = opt.Get("--output");
-  if (opt.Positional.size() != 1 || out.empty())
-  {
-    return meshsegapp::UsageError(command);
-  }
   vtkNew<vtkMeshSegCurvatures> filter;
   std::string error;
   if (std::optional<int> rings; !IntegerOption(opt, "--rings", rings, error))
