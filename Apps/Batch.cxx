@@ -349,13 +349,7 @@ CommandSpec BatchCommand()
 int CmdBatch(const Args& args)
 {
   const CommandSpec command = BatchCommand();
-  int status = 0;
-  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, CommandNeeds::AnyNumber, { "--out" } });
-  if (!parsed)
-  {
-    return status;
-  }
-  const Options& opt = *parsed;
+  const Options opt = ParseCommand(args, command, { 1, CommandNeeds::AnyNumber, { "--out" } });
   const std::string out = opt.Get("--out");
   std::string error;
   std::optional<int> jobsOption, segments;

@@ -241,13 +241,7 @@ int CmdBenchmark(const Args& args)
 {
   const auto start = Clock::now();
   const CommandSpec command = BenchmarkCommand();
-  int status = 0;
-  const std::optional<Options> parsed = ParseCommand(args, command, status);
-  if (!parsed)
-  {
-    return status;
-  }
-  const Options& opt = *parsed;
+  const Options opt = ParseCommand(args, command);
   if (opt.Has("--seeds"))
   {
     return Fail("--seeds names vertices of one mesh: it cannot be used with benchmark");

@@ -270,19 +270,24 @@ struct CommandNeeds
   std::vector<std::string> Required; ///< valued options that must be given ("--output")
 };
 
+/// Thrown by ParseCommand when it refused the arguments (having printed
+/// why); main returns Status.
+struct CommandRefused
+{
+  int Status = 1;
+};
+
 /**
  * Reads `args` with `command`'s option table. On an unknown or malformed
  * option, or arguments that miss `needs`, prints the error (or the usage
- * line), sets `status` to the exit status and returns nothing.
+ * line) and throws CommandRefused.
  */
-inline std::optional<Options> ParseCommand(
-  const Args& args, const CommandSpec& command, int& status, const CommandNeeds& needs = {})
+inline Options ParseCommand(const Args& args, const CommandSpec& command, const CommandNeeds& needs = {})
 {
   Options opt(args, command.Options);
   if (!opt.Error.empty())
   {
-    status = Fail(opt.Error);
-    return std::nullopt;
+    throw CommandRefused{ Fail(opt.Error) };
   }
   bool complete = opt.Positional.size() >= needs.MinimumInputs && opt.Positional.size() <= needs.MaximumInputs;
   for (const std::string& name : needs.Required)
@@ -291,8 +296,7 @@ inline std::optional<Options> ParseCommand(
   }
   if (!complete)
   {
-    status = UsageError(command);
-    return std::nullopt;
+    throw CommandRefused{ UsageError(command) };
   }
   return opt;
 }

@@ -91,13 +91,7 @@ CommandSpec EvaluateCommand()
 int CmdEvaluate(const Args& args)
 {
   const CommandSpec command = EvaluateCommand();
-  int status = 0;
-  const std::optional<Options> parsed = ParseCommand(args, command, status, { 3, CommandNeeds::AnyNumber, {} });
-  if (!parsed)
-  {
-    return status;
-  }
-  const Options& opt = *parsed;
+  const Options opt = ParseCommand(args, command, { 3, CommandNeeds::AnyNumber, {} });
   std::string error;
   auto mesh = ReadMesh(opt.Positional[0], error);
   if (!mesh)

@@ -359,13 +359,7 @@ int Run(const Args& args, bool segment)
 {
   const auto start = Clock::now();
   const CommandSpec command = segment ? SegmentCommand() : SeedsCommand();
-  int status = 0;
-  const std::optional<Options> parsed = ParseCommand(args, command, status);
-  if (!parsed)
-  {
-    return status;
-  }
-  const Options& opt = *parsed;
+  const Options opt = ParseCommand(args, command);
   const std::string out = opt.Get("--output");
   const std::string labels = opt.Get("--labels");
   const std::string splitDir = opt.Get("--split");

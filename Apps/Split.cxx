@@ -100,13 +100,7 @@ CommandSpec SplitCommand()
 int CmdSplit(const Args& args)
 {
   const CommandSpec command = SplitCommand();
-  int status = 0;
-  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, 1, { "--output" } });
-  if (!parsed)
-  {
-    return status;
-  }
-  const Options& opt = *parsed;
+  const Options opt = ParseCommand(args, command, { 1, 1, { "--output" } });
   const std::string dir = opt.Get("--output");
   std::string format, error;
   if (!PieceFormat(opt, format, error))

@@ -70,13 +70,7 @@ CommandSpec InfoCommand()
 int CmdInfo(const Args& args)
 {
   const CommandSpec command = InfoCommand();
-  int status = 0;
-  const std::optional<Options> parsed = ParseCommand(args, command, status);
-  if (!parsed)
-  {
-    return status;
-  }
-  const Options& opt = *parsed;
+  const Options opt = ParseCommand(args, command);
   std::string error;
   auto mesh = meshsegapp::ReadMesh(opt.Positional[0], error);
   if (!mesh)
@@ -132,13 +126,7 @@ CommandSpec ConvertCommand()
 int CmdConvert(const Args& args)
 {
   const CommandSpec command = ConvertCommand();
-  int status = 0;
-  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, 1, { "--output" } });
-  if (!parsed)
-  {
-    return status;
-  }
-  const Options& opt = *parsed;
+  const Options opt = ParseCommand(args, command, { 1, 1, { "--output" } });
   const std::string out = opt.Get("--output");
   std::string error;
   auto mesh = meshsegapp::ReadMesh(opt.Positional[0], error);
@@ -168,13 +156,7 @@ CommandSpec RenderCommand()
 int CmdRender(const Args& args)
 {
   const CommandSpec command = RenderCommand();
-  int status = 0;
-  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, 1, { "--output" } });
-  if (!parsed)
-  {
-    return status;
-  }
-  const Options& opt = *parsed;
+  const Options opt = ParseCommand(args, command, { 1, 1, { "--output" } });
   const std::string out = opt.Get("--output");
   meshsegapp::RenderOptions ro;
   ro.ArrayName = opt.Get("--array");
@@ -218,13 +200,7 @@ CommandSpec GeodesicCommand()
 int CmdGeodesic(const Args& args)
 {
   const CommandSpec command = GeodesicCommand();
-  int status = 0;
-  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, 1, { "--output", "--source" } });
-  if (!parsed)
-  {
-    return status;
-  }
-  const Options& opt = *parsed;
+  const Options opt = ParseCommand(args, command, { 1, 1, { "--output", "--source" } });
   const std::string out = opt.Get("--output");
   std::vector<long long> ids;
   if (!ParseIdList(opt.Get("--source"), ids))
@@ -285,13 +261,7 @@ CommandSpec CurvatureCommand()
 int CmdCurvature(const Args& args)
 {
   const CommandSpec command = CurvatureCommand();
-  int status = 0;
-  const std::optional<Options> parsed = ParseCommand(args, command, status, { 1, 1, { "--output" } });
-  if (!parsed)
-  {
-    return status;
-  }
-  const Options& opt = *parsed;
+  const Options opt = ParseCommand(args, command, { 1, 1, { "--output" } });
   const std::string out = opt.Get("--output");
   vtkNew<vtkMeshSegCurvatures> filter;
   std::string error;
@@ -387,7 +357,14 @@ int main(int argc, char* argv[])
         meshsegapp::PrintCommandHelp(spec, std::cout);
         return 0;
       }
-      return c.Run(rest);
+      try
+      {
+        return c.Run(rest);
+      }
+      catch (const meshsegapp::CommandRefused& refused)
+      {
+        return refused.Status;
+      }
     }
   }
   std::cerr << "meshseg: error: unknown command '" << first << "'\n\n";
