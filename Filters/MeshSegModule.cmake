@@ -9,6 +9,7 @@ add_subdirectory("${MESHSEG_MODULE_SOURCE_DIR}/Core" "${CMAKE_CURRENT_BINARY_DIR
 set(classes
   vtkMeshSegCurvatures
   vtkMeshSegFeaturePoints
+  vtkMeshSegFileReader
   vtkMeshSegGeodesicDistance
   vtkMeshSegMeshAlgorithm
   vtkMeshSegOFFReader

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegOFFReader.h"
 
+#include "vtkMeshSegProgress.h"
+
 #include "meshseg/OFFFile.h"
 
 #include "vtkCellArray.h"
@@ -12,37 +14,15 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkMeshSegOFFReader);
-
-//------------------------------------------------------------------------------
-vtkMeshSegOFFReader::vtkMeshSegOFFReader()
-{
-  this->SetNumberOfInputPorts(0);
-}
-
-//------------------------------------------------------------------------------
-vtkMeshSegOFFReader::~vtkMeshSegOFFReader()
-{
-  this->SetFileName(nullptr);
-}
-
-//------------------------------------------------------------------------------
-void vtkMeshSegOFFReader::SetInputString(const std::string& text)
-{
-  if (text != this->InputString)
-  {
-    this->InputString = text;
-    this->Modified();
-  }
-}
 
 //------------------------------------------------------------------------------
 int vtkMeshSegOFFReader::CanReadFile(const char* fileName)
@@ -60,17 +40,6 @@ int vtkMeshSegOFFReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
-int vtkMeshSegOFFReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
-{
-  // Piece 0 reads the whole file, other pieces are empty: under MPI the mesh
-  // is read once, not once per rank.
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
-  return 1;
-}
-
-//------------------------------------------------------------------------------
 int vtkMeshSegOFFReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -79,47 +48,32 @@ int vtkMeshSegOFFReader::RequestData(
   output->Initialize();
   this->SetErrorCode(vtkErrorCode::NoError);
 
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
-    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  if (!IsReadingPiece(outInfo))
   {
     return 1;
   }
 
   // The source: the input string or the file.
   std::istringstream text;
-  std::ifstream file;
-  std::istream* in = nullptr;
-  std::string source;
+  std::unique_ptr<std::ifstream> file;
+  std::istream* in = &text;
+  const std::string source = this->SourceName();
   if (this->ReadFromInputString)
   {
     text.str(this->InputString);
-    in = &text;
-    source = "input string";
   }
   else
   {
-    if (!this->FileName || !*this->FileName)
-    {
-      vtkErrorMacro("No FileName was set.");
-      this->SetErrorCode(vtkErrorCode::NoFileNameError);
-      return 0;
-    }
-    file.open(this->FileName);
+    file = this->OpenFile("OFF");
     if (!file)
     {
-      vtkErrorMacro("Cannot open OFF file '" << this->FileName << "'.");
-      this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
       return 0;
     }
-    in = &file;
-    source = std::string("file '") + this->FileName + "'";
+    in = file.get();
   }
 
   meshseg::OFFMesh mesh;
-  meshseg::ParseOFF(*in, mesh, [this](double fraction) {
-    this->UpdateProgress(fraction);
-    return !this->GetAbortExecute();
-  });
+  meshseg::ParseOFF(*in, mesh, vtkMeshSegInternal::MakeProgress(this));
   if (!mesh.Error.empty())
   {
     if (mesh.Error == "aborted")
@@ -160,7 +114,4 @@ int vtkMeshSegOFFReader::RequestData(
 void vtkMeshSegOFFReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "ReadFromInputString: " << (this->ReadFromInputString ? "On" : "Off") << "\n";
-  os << indent << "InputString: " << this->InputString.size() << " bytes\n";
 }

@@ -42,44 +42,14 @@
 #define vtkMeshSegOFFReader_h
 
 #include "MeshSegFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSegFileReader.h"
 
-#include <string> // for std::string
-
-class MESHSEGFILTERS_EXPORT vtkMeshSegOFFReader : public vtkPolyDataAlgorithm
+class MESHSEGFILTERS_EXPORT vtkMeshSegOFFReader : public vtkMeshSegFileReader
 {
 public:
   static vtkMeshSegOFFReader* New();
-  vtkTypeMacro(vtkMeshSegOFFReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMeshSegOFFReader, vtkMeshSegFileReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * Name of the file to read. Default: empty.
-   */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
-
-  ///@{
-  /**
-   * Read the OFF text held in InputString instead of the file FileName.
-   * Default: off. The same parsing rules and errors apply; messages name the
-   * source "input string".
-   */
-  vtkSetMacro(ReadFromInputString, bool);
-  vtkGetMacro(ReadFromInputString, bool);
-  vtkBooleanMacro(ReadFromInputString, bool);
-  ///@}
-
-  ///@{
-  /**
-   * The OFF text read when ReadFromInputString is on (it may hold any bytes,
-   * including NUL). Default: empty.
-   */
-  void SetInputString(const std::string& text);
-  const std::string& GetInputString() const { return this->InputString; }
-  ///@}
 
   /**
    * Return 1 if the file looks like an OFF file (its first keyword ends in
@@ -88,15 +58,10 @@ public:
   static int CanReadFile(const char* fileName);
 
 protected:
-  vtkMeshSegOFFReader();
-  ~vtkMeshSegOFFReader() override;
+  vtkMeshSegOFFReader() = default;
+  ~vtkMeshSegOFFReader() override = default;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  char* FileName = nullptr;
-  bool ReadFromInputString = false;
-  std::string InputString;
 
 private:
   vtkMeshSegOFFReader(const vtkMeshSegOFFReader&) = delete;

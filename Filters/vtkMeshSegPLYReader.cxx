@@ -3,42 +3,26 @@
 
 #include "vtkMeshSegPLYHeader.h"
 #include "vtkMeshSegPLYMesh.h"
+#include "vtkMeshSegProgress.h"
 
 #include "vtkErrorCode.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkVersion.h"
 
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <string>
 
 vtkStandardNewMacro(vtkMeshSegPLYReader);
 
 //------------------------------------------------------------------------------
-vtkMeshSegPLYReader::vtkMeshSegPLYReader()
-{
-  this->SetNumberOfInputPorts(0);
-}
+vtkMeshSegPLYReader::vtkMeshSegPLYReader() = default;
 
 //------------------------------------------------------------------------------
-vtkMeshSegPLYReader::~vtkMeshSegPLYReader()
-{
-  this->SetFileName(nullptr);
-}
-
-//------------------------------------------------------------------------------
-void vtkMeshSegPLYReader::SetInputString(const std::string& bytes)
-{
-  if (bytes != this->InputString)
-  {
-    this->InputString = bytes;
-    this->Modified();
-  }
-}
+vtkMeshSegPLYReader::~vtkMeshSegPLYReader() = default;
 
 //------------------------------------------------------------------------------
 int vtkMeshSegPLYReader::CanReadFile(const char* fileName)
@@ -61,15 +45,6 @@ int vtkMeshSegPLYReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
-int vtkMeshSegPLYReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
-{
-  // Piece 0 reads the whole file, other pieces are empty.
-  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
-  return 1;
-}
-
-//------------------------------------------------------------------------------
 int vtkMeshSegPLYReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -78,8 +53,7 @@ int vtkMeshSegPLYReader::RequestData(
   output->Initialize();
   this->SetErrorCode(vtkErrorCode::NoError);
   this->ElementSummary.clear();
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
-    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  if (!IsReadingPiece(outInfo))
   {
     return 1;
   }
@@ -87,31 +61,22 @@ int vtkMeshSegPLYReader::RequestData(
   // The whole file in memory: its size bounds everything allocated after.
   std::string fileBytes;
   const std::string* bytes = &this->InputString;
-  std::string source = "input string";
+  const std::string source = this->SourceName();
   if (!this->ReadFromInputString)
   {
-    if (!this->FileName || !*this->FileName)
-    {
-      vtkErrorMacro("No FileName was set.");
-      this->SetErrorCode(vtkErrorCode::NoFileNameError);
-      return 0;
-    }
-    std::ifstream in(this->FileName, std::ios::binary);
+    std::unique_ptr<std::ifstream> in = this->OpenFile("PLY");
     if (!in)
     {
-      vtkErrorMacro("Cannot open PLY file '" << this->FileName << "'.");
-      this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
       return 0;
     }
-    fileBytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (in.bad())
+    fileBytes.assign(std::istreambuf_iterator<char>(*in), std::istreambuf_iterator<char>());
+    if (in->bad())
     {
       vtkErrorMacro("Cannot read PLY file '" << this->FileName << "'.");
       this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
       return 0;
     }
     bytes = &fileBytes;
-    source = std::string("file '") + this->FileName + "'";
   }
 
   vtkMeshSegPLY::Header header;
@@ -123,14 +88,7 @@ int vtkMeshSegPLYReader::RequestData(
     this->ElementSummary = header.Describe();
     ok = vtkMeshSegPLY::CheckCountsFit(header, bytes->size() - header.DataOffset, error) &&
       vtkMeshSegPLY::ReadData(bytes->data(), bytes->size(), header, output,
-        [this](double fraction) {
-          this->UpdateProgress(fraction);
-#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
-          return !this->CheckAbort();
-#else
-          return !this->GetAbortExecute();
-#endif
-        },
+        vtkMeshSegInternal::MakeProgress(this),
         aborted, error, warning);
   }
   if (!ok)
@@ -156,7 +114,5 @@ int vtkMeshSegPLYReader::RequestData(
 void vtkMeshSegPLYReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "ReadFromInputString: " << (this->ReadFromInputString ? "On" : "Off") << "\n";
-  os << indent << "InputString: " << this->InputString.size() << " bytes\n";
+  os << indent << "ElementSummary: " << this->ElementSummary << "\n";
 }

@@ -41,42 +41,16 @@
 #define vtkMeshSegPLYReader_h
 
 #include "MeshSegFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMeshSegFileReader.h"
 
 #include <string> // for std::string
 
-class MESHSEGFILTERS_EXPORT vtkMeshSegPLYReader : public vtkPolyDataAlgorithm
+class MESHSEGFILTERS_EXPORT vtkMeshSegPLYReader : public vtkMeshSegFileReader
 {
 public:
   static vtkMeshSegPLYReader* New();
-  vtkTypeMacro(vtkMeshSegPLYReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMeshSegPLYReader, vtkMeshSegFileReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * Name of the file to read. Default: empty.
-   */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
-
-  ///@{
-  /**
-   * Read the PLY bytes held in InputString instead of the file FileName.
-   * Default: off. Messages then name the source "input string".
-   */
-  vtkSetMacro(ReadFromInputString, bool);
-  vtkGetMacro(ReadFromInputString, bool);
-  vtkBooleanMacro(ReadFromInputString, bool);
-  ///@}
-
-  ///@{
-  /**
-   * The PLY file's bytes, read when ReadFromInputString is on. Default: empty.
-   */
-  void SetInputString(const std::string& bytes);
-  const std::string& GetInputString() const { return this->InputString; }
-  ///@}
 
   /**
    * The elements of the last file read and their counts, as its header
@@ -95,12 +69,8 @@ protected:
   vtkMeshSegPLYReader();
   ~vtkMeshSegPLYReader() override;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  char* FileName = nullptr;
-  bool ReadFromInputString = false;
-  std::string InputString;
   std::string ElementSummary;
 
 private:
