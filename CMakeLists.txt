@@ -43,6 +43,7 @@ option(MESHSEG_BUILD_PARAVIEW_PLUGIN "Build the MeshSeg ParaView plugin when Par
 option(MESHSEG_BUILD_BENCHMARKS "Build the Google Benchmark programs in Benchmarks/" ON)
 option(MESHSEG_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MESHSEG_ENABLE_FUZZING "Build the libFuzzer targets in Testing/Fuzz (clang only)" OFF)
+option(MESHSEG_CORE_ONLY "Build only the VTK-free core, its CMake package MeshSegCore and the numpy-only Python module (no VTK, no ParaView)" OFF)
 
 if (MESHSEG_ENABLE_FUZZING)
   # libFuzzer targets (Testing/Fuzz): the project code is instrumented for
@@ -91,6 +92,11 @@ if (MESHSEG_ENABLE_SANITIZERS)
 else ()
   set(MESHSEG_PRELOAD_ENV "")
   set(MESHSEG_RENDER_ENV "")
+endif ()
+
+if (MESHSEG_CORE_ONLY)
+  include(CMake/MeshSegCoreOnly.cmake)
+  return ()
 endif ()
 
 # Keep the two module files identical (see the top of this file).

@@ -1,0 +1,26 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# The core-only build (cmake -DMESHSEG_CORE_ONLY=ON), included by the root
+# CMakeLists.txt before it looks for ParaView or VTK, which this build never
+# does: the VTK-free core (Filters/Core) with its headers and its CMake
+# package MeshSegCore, the core's GoogleTest tests and the layering check.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(MESHSEG_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
+  "Folder holding data/psb (benchmark data used by some tests; optional)")
+
+set(MESHSEG_INSTALL_CORE ON)
+add_subdirectory(Filters/Core)
+if (BUILD_TESTING)
+  add_subdirectory(Support)
+  add_subdirectory(Testing/Core)
+  add_test(NAME MeshSegLayers
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Layers/check_layers.py"
+      "${CMAKE_CURRENT_SOURCE_DIR}")
+  set_tests_properties(MeshSegLayers PROPERTIES LABELS "layers")
+endif ()
+install(FILES LICENSE DESTINATION "share/doc/meshseg-core")
+message(STATUS "MeshSeg: core-only build (no VTK, no ParaView)")
