@@ -38,7 +38,7 @@ include(CTest)
 include(GNUInstallDirs)
 
 option(BUILD_SHARED_LIBS "Build shared libraries (needed for Python wrapping)" ON)
-option(MESHSEG_WRAP_PYTHON "Build the `meshseg` Python package" ON)
+option(MESHSEG_WRAP_PYTHON "Build the Python packages: `meshseg` (VTK) and `meshseg_core` (numpy only; needs pybind11)" ON)
 option(MESHSEG_BUILD_PARAVIEW_PLUGIN "Build the MeshSeg ParaView plugin when ParaView is found" ON)
 option(MESHSEG_BUILD_BENCHMARKS "Build the Google Benchmark programs in Benchmarks/" ON)
 option(MESHSEG_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -260,6 +260,12 @@ if (MESHSEG_WRAP_PYTHON)
     DESTINATION "lib/python3/dist-packages/meshseg")
 endif ()
 
+# The numpy-only module meshseg_core over the core (Python/), also built
+# here so that its labels can be compared with those of `meshseg`.
+if (MESHSEG_WRAP_PYTHON AND NOT MESHSEG_ENABLE_FUZZING)
+  add_subdirectory(Python)
+endif ()
+
 if (MESHSEG_HAVE_PARAVIEW AND NOT MESHSEG_ENABLE_FUZZING)
   paraview_plugin_scan(
     PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
@@ -312,6 +318,9 @@ if (MESHSEG_BUILD_BENCHMARKS)
   else ()
     message(STATUS "MeshSeg: Google Benchmark not found: benchmarks are not built")
   endif ()
+endif ()
+if (BUILD_TESTING AND TARGET meshseg_core_python)
+  add_subdirectory(Testing/CorePython)
 endif ()
 if (BUILD_TESTING AND NOT MESHSEG_ENABLE_FUZZING)
   # Testing/ itself is added by vtk_module_build (TEST_DIRECTORY_NAME); the

@@ -11,6 +11,8 @@ back down:
 - the product (Filters/, Apps/, Plugin/) includes nothing of Support/ either;
 - the core (Filters/Core/) includes no VTK header and nothing of the VTK
   layer;
+- the numpy-only Python module (Python/) includes no VTK header and nothing
+  but the core;
 - no CMake file outside Testing/ (or Benchmarks/) puts a folder of Testing/
   (or Benchmarks/) on an include path.
 
@@ -68,6 +70,8 @@ def forbidden(from_layer, to_path):
         return "product code includes the test-support library"
     if from_layer == "Filters/Core" and to_layer != "Filters/Core":
         return "the VTK-free core includes from " + to_layer + "/"
+    if from_layer == "Python" and to_layer != "Filters/Core":
+        return "the numpy-only module includes from " + to_layer + "/"
     if from_layer in ("Filters", "Filters/Core") and to_layer in ("Apps", "Plugin"):
         return "the module includes from " + to_layer + "/"
     return None
@@ -90,8 +94,9 @@ def main():
                     if not match:
                         continue
                     included = match.group(1)
-                    if layer == "Filters/Core" and re.match(r"vtk[A-Z]", os.path.basename(included)):
-                        problems.append("%s:%d: the VTK-free core includes %s" % (path, number, included))
+                    if layer in ("Filters/Core", "Python") and re.match(r"vtk[A-Z]", os.path.basename(included)):
+                        what = "the VTK-free core" if layer == "Filters/Core" else "the numpy-only module"
+                        problems.append("%s:%d: %s includes %s" % (path, number, what, included))
                         continue
                     # An include names a repository header when a header's
                     # path ends with it; one in the same folder wins, and an

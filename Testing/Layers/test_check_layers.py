@@ -13,6 +13,8 @@ GOOD = {
     "Filters/Core/meshseg/Topology.h": "#include <vector>\n",
     "Filters/vtkMeshSegThing.h": '#include "meshseg/Topology.h"\n#include "vtkObject.h"\n',
     "Apps/Tool.cxx": '#include "vtkMeshSegThing.h"\n',
+    "Python/src/Module.cxx": '#include "meshseg/Topology.h"\n#include "Local.h"\n#include <pybind11/pybind11.h>\n',
+    "Python/src/Local.h": "\n",
     "Support/meshseg/testing/Meshes.h": '#include "meshseg/Topology.h"\n',
     "Testing/Core/TestTopology.cxx": '#include "meshseg/testing/Meshes.h"\n#include "Helper.h"\n',
     "Testing/Core/Helper.h": "\n",
@@ -27,6 +29,8 @@ VIOLATIONS = {
     "the product includes test support": ("Apps/Tool2.cxx", '#include "meshseg/testing/Meshes.h"\n'),
     "the core includes VTK": ("Filters/Core/Bad.cxx", '#include "vtkPolyData.h"\n'),
     "the core includes the VTK layer": ("Filters/Core/Bad2.cxx", '#include "vtkMeshSegThing.h"\n'),
+    "the Python module includes VTK": ("Python/src/Bad.cxx", '#include "vtkPolyData.h"\n'),
+    "the Python module includes the VTK layer": ("Python/src/Bad2.cxx", '#include "vtkMeshSegThing.h"\n'),
     "an include path into Testing": ("Benchmarks/More.cmake", 'include_directories("${X}/../Testing/Core")\n'),
 }
 
