@@ -94,6 +94,13 @@ else ()
   set(MESHSEG_RENDER_ENV "")
 endif ()
 
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+set(MESHSEG_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
+  "Folder holding data/psb (benchmark data used by some tests; optional)")
+
 if (MESHSEG_CORE_ONLY)
   include(CMake/MeshSegCoreOnly.cmake)
   return ()
@@ -195,13 +202,6 @@ endif ()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
-
-set(MESHSEG_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
-  "Folder holding data/psb (benchmark data used by some tests; optional)")
 
 # Where the build puts the Python package and the plugin (the tests, added by
 # vtk_module_build below, need them).

@@ -3,15 +3,9 @@
 # CMakeLists.txt before it looks for ParaView or VTK, which this build never
 # does: the VTK-free core (Filters/Core) with its headers and its CMake
 # package MeshSegCore, the numpy-only Python module meshseg_core (Python/),
-# the core's GoogleTest tests, the module's tests and the layering check.
+# the core's GoogleTest tests, meshseg_core's tests and the layering check.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
-set(MESHSEG_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
-  "Folder holding data/psb (benchmark data used by some tests; optional)")
 
 set(MESHSEG_INSTALL_CORE ON)
 add_subdirectory(Filters/Core)

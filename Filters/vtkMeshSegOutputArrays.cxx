@@ -38,24 +38,6 @@ void AddVector(vtkPolyData* output, const char* name, const meshseg::Points& val
   std::copy(values.data(), values.data() + values.size(), a->GetPointer(0));
   output->GetPointData()->AddArray(a);
 }
-
-const char* RoleName(meshseg::SeedRole role)
-{
-  switch (role)
-  {
-    case meshseg::SeedRole::Centre:
-      return "centre";
-    case meshseg::SeedRole::Basic:
-      return "basic";
-    case meshseg::SeedRole::Lucky:
-      return "lucky";
-    case meshseg::SeedRole::Sample:
-      return "sample";
-    case meshseg::SeedRole::User:
-      break;
-  }
-  return "user";
-}
 }
 
 namespace vtkMeshSegInternal
@@ -118,7 +100,7 @@ void AddSeedArrays(vtkPolyData* output, vtkPolyData* seedsOutput, const meshseg:
     const vtkIdType id = seeds.Seeds[k];
     seedId->SetValue(id, static_cast<int>(k));
     seedPointIds->InsertNextValue(id);
-    seedRoles->InsertNextValue(RoleName(seeds.Roles[k]));
+    seedRoles->InsertNextValue(meshseg::SeedRoleName(seeds.Roles[k]));
     double p[3];
     output->GetPoint(id, p);
     verts->InsertNextCell(1);

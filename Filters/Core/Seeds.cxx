@@ -542,6 +542,24 @@ SeedResult SelectSeeds(const TriMeshTopology& topo, const Points& V,
   return out;
 }
 
+const char* SeedRoleName(SeedRole role)
+{
+  switch (role)
+  {
+    case SeedRole::Centre:
+      return "centre";
+    case SeedRole::Basic:
+      return "basic";
+    case SeedRole::Lucky:
+      return "lucky";
+    case SeedRole::Sample:
+      return "sample";
+    case SeedRole::User:
+      break;
+  }
+  return "user";
+}
+
 SeedOptions SeedOptions::PaperLiteral()
 {
   SeedOptions o;

@@ -13,24 +13,6 @@ namespace meshseg_python
 namespace
 {
 
-const char* RoleName(meshseg::SeedRole role)
-{
-  switch (role)
-  {
-    case meshseg::SeedRole::Basic:
-      return "basic";
-    case meshseg::SeedRole::Lucky:
-      return "lucky";
-    case meshseg::SeedRole::Centre:
-      return "centre";
-    case meshseg::SeedRole::Sample:
-      return "sample";
-    case meshseg::SeedRole::User:
-      return "user";
-  }
-  return "unknown";
-}
-
 /// The arrays of the Segmenter's current cut; `seconds` per stage.
 Segmentation Collect(const std::shared_ptr<SegmentationStages>& shared, const py::dict& seconds)
 {
@@ -43,7 +25,7 @@ Segmentation Collect(const std::shared_ptr<SegmentationStages>& shared, const py
   out.Seeds = ToInputPointIds(mesh, r.Seeds.Seeds);
   for (meshseg::SeedRole role : r.Seeds.Roles)
   {
-    out.SeedRoles.append(RoleName(role));
+    out.SeedRoles.append(meshseg::SeedRoleName(role));
   }
   out.FineLabels = PerInputFace(mesh, s.Fine.FaceLabels);
   out.Merges = py::array_t<std::int64_t>({ static_cast<py::ssize_t>(s.Merges.size()), py::ssize_t{ 2 } });

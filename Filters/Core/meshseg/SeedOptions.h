@@ -24,6 +24,10 @@ enum class SeedRole : int
   Sample = 4  ///< a farthest-point sample (SeedOptions::NumberOfSampleSeeds)
 };
 
+/// The role's name as the outputs give it: "centre", "basic", "lucky",
+/// "user" or "sample" (the filters' SeedRoles array, meshseg_core's seed_roles).
+const char* SeedRoleName(SeedRole role);
+
 /// Options of SelectSeeds (defaults documented per field).
 struct SeedOptions
 {
