@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages MeshSeg needs to build, test and run
 # (ParaView 5.11 with its VTK 9.2, Eigen, GoogleTest, Google Benchmark, Xvfb,
-# Valgrind, Qt 5 for the plugin's GUI part).
+# Valgrind, Qt 5 for the plugin's GUI part, pybind11 and pip's tools for the
+# numpy-only module meshseg_core).
 # Uses sudo when not run as root. Does nothing when all are installed.
 set -euo pipefail
 
@@ -9,6 +10,8 @@ packages=(
   cmake ninja-build g++ git
   paraview paraview-dev python3-paraview python3-numpy python3-mpi4py mpi-default-bin
   libeigen3-dev libgtest-dev libbenchmark-dev
+  # meshseg_core (Python/) and its pip install from a checkout:
+  pybind11-dev python3-pybind11 python3-pip python3-setuptools python3-build python3-venv
   xvfb xauth libgl1-mesa-dri libglx-mesa0 libqt5svg5 valgrind
   # paraview-dev's CMake files look for these without depending on them:
   libavcodec-dev libavformat-dev libavutil-dev libswresample-dev libswscale-dev
