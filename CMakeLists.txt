@@ -38,11 +38,12 @@ include(CTest)
 include(GNUInstallDirs)
 
 option(BUILD_SHARED_LIBS "Build shared libraries (needed for Python wrapping)" ON)
-option(MESHSEG_WRAP_PYTHON "Build the `meshseg` Python package" ON)
+option(MESHSEG_WRAP_PYTHON "Build the Python packages: `meshseg` (VTK) and `meshseg_core` (numpy only; needs pybind11)" ON)
 option(MESHSEG_BUILD_PARAVIEW_PLUGIN "Build the MeshSeg ParaView plugin when ParaView is found" ON)
 option(MESHSEG_BUILD_BENCHMARKS "Build the Google Benchmark programs in Benchmarks/" ON)
 option(MESHSEG_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MESHSEG_ENABLE_FUZZING "Build the libFuzzer targets in Testing/Fuzz (clang only)" OFF)
+option(MESHSEG_CORE_ONLY "Build only the VTK-free core, its CMake package MeshSegCore and the numpy-only Python module (no VTK, no ParaView)" OFF)
 
 if (MESHSEG_ENABLE_FUZZING)
   # libFuzzer targets (Testing/Fuzz): the project code is instrumented for
@@ -91,6 +92,18 @@ if (MESHSEG_ENABLE_SANITIZERS)
 else ()
   set(MESHSEG_PRELOAD_ENV "")
   set(MESHSEG_RENDER_ENV "")
+endif ()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+set(MESHSEG_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
+  "Folder holding data/psb (benchmark data used by some tests; optional)")
+
+if (MESHSEG_CORE_ONLY)
+  include(CMake/MeshSegCoreOnly.cmake)
+  return ()
 endif ()
 
 # Keep the two module files identical (see the top of this file).
@@ -190,13 +203,6 @@ endif ()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
-
-set(MESHSEG_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
-  "Folder holding data/psb (benchmark data used by some tests; optional)")
-
 # Where the build puts the Python package and the plugin (the tests, added by
 # vtk_module_build below, need them).
 set(MESHSEG_PYTHONPATH "${CMAKE_BINARY_DIR}/lib/python3/dist-packages")
@@ -254,6 +260,12 @@ if (MESHSEG_WRAP_PYTHON)
     DESTINATION "lib/python3/dist-packages/meshseg")
 endif ()
 
+# The numpy-only module meshseg_core over the core (Python/), also built
+# here so that its labels can be compared with those of `meshseg`.
+if (MESHSEG_WRAP_PYTHON AND NOT MESHSEG_ENABLE_FUZZING)
+  add_subdirectory(Python)
+endif ()
+
 if (MESHSEG_HAVE_PARAVIEW AND NOT MESHSEG_ENABLE_FUZZING)
   paraview_plugin_scan(
     PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
@@ -306,6 +318,9 @@ if (MESHSEG_BUILD_BENCHMARKS)
   else ()
     message(STATUS "MeshSeg: Google Benchmark not found: benchmarks are not built")
   endif ()
+endif ()
+if (BUILD_TESTING AND TARGET meshseg_core_python)
+  add_subdirectory(Testing/CorePython)
 endif ()
 if (BUILD_TESTING AND NOT MESHSEG_ENABLE_FUZZING)
   # Testing/ itself is added by vtk_module_build (TEST_DIRECTORY_NAME); the
