@@ -2,11 +2,13 @@
 #include "meshseg/OFFFile.h"
 
 #include <algorithm>
-#include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace meshseg
@@ -14,7 +16,8 @@ namespace meshseg
 namespace
 {
 /// Line-oriented tokenizer over an OFF file: strips `#` comments and skips
-/// blank lines; remembers the line number for error messages.
+/// blank lines; remembers the line number for error messages. The tokens
+/// are views into the current line, valid until the next call.
 class OFFLines
 {
 public:
@@ -23,24 +26,32 @@ public:
   {
   }
 
-  /// Next non-empty line (comment stripped) split into tokens; false at EOF.
-  bool Next(std::vector<std::string>& tokens)
+  /// Next non-empty line (comment stripped) split into tokens at white
+  /// space (as the C locale's isspace, which `istream >>` uses); false at EOF.
+  bool Next(std::vector<std::string_view>& tokens)
   {
-    std::string line;
-    while (std::getline(this->In, line))
+    while (std::getline(this->In, this->Line))
     {
       ++this->LineNumber;
-      const auto hash = line.find('#');
-      if (hash != std::string::npos)
-      {
-        line.erase(hash);
-      }
+      std::string_view rest(this->Line);
+      rest = rest.substr(0, rest.find('#'));
       tokens.clear();
-      std::istringstream ss(line);
-      std::string tok;
-      while (ss >> tok)
+      std::size_t at = 0;
+      while (at < rest.size())
       {
-        tokens.push_back(tok);
+        while (at < rest.size() && IsSpace(rest[at]))
+        {
+          ++at;
+        }
+        const std::size_t start = at;
+        while (at < rest.size() && !IsSpace(rest[at]))
+        {
+          ++at;
+        }
+        if (at > start)
+        {
+          tokens.push_back(rest.substr(start, at - start));
+        }
       }
       if (!tokens.empty())
       {
@@ -53,39 +64,69 @@ public:
   long long LineNumber = 0;
 
 private:
+  static bool IsSpace(char c)
+  {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+  }
+
   std::istream& In;
+  std::string Line;
 };
 
-bool ParseInteger(const std::string& tok, long long& value)
+/// strtoll's reading of a whole token in base 10 (an optional sign, then
+/// digits), without its cost.
+bool ParseInteger(std::string_view tok, long long& value)
 {
+  if (!tok.empty() && tok[0] == '+')
+  {
+    tok.remove_prefix(1);
+    if (!tok.empty() && tok[0] == '-')
+    {
+      return false; // "+-5": strtoll reads no number there either
+    }
+  }
   if (tok.empty())
   {
     return false;
   }
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtoll(tok.c_str(), &end, 10);
-  // The whole token must be the number: a NUL byte in it (binary data) would
-  // otherwise end the text strtoll sees, and "\0\0" would read as 0.
-  return errno == 0 && end == tok.c_str() + tok.size();
+  // The whole token must be the number: a NUL byte in it (binary data) must
+  // not end it early, and "\0\0" must not read as 0.
+  const auto [end, error] = std::from_chars(tok.data(), tok.data() + tok.size(), value);
+  return error == std::errc() && end == tok.data() + tok.size();
 }
 
-bool ParseDouble(const std::string& tok, double& value)
+/// strtod's reading of a whole token: from_chars where it reads the whole
+/// token (the same, correctly rounded, value), else strtod itself (hex
+/// floats, out-of-range values).
+bool ParseDouble(std::string_view tok, double& value)
 {
+  std::string_view digits = tok;
+  if (!digits.empty() && digits[0] == '+' && digits.size() > 1 && digits[1] != '-' && digits[1] != '+')
+  {
+    digits.remove_prefix(1);
+  }
+  if (!digits.empty())
+  {
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (error == std::errc() && end == digits.data() + digits.size())
+    {
+      return true;
+    }
+  }
   if (tok.empty())
   {
     return false;
   }
+  const std::string text(tok);
   char* end = nullptr;
-  errno = 0;
-  value = std::strtod(tok.c_str(), &end);
+  value = std::strtod(text.c_str(), &end);
   // ERANGE on underflow (denormals) is harmless; overflow gives inf, which the
   // caller rejects as non-finite. As above, the whole token must be the number.
-  return end == tok.c_str() + tok.size();
+  return end == text.c_str() + text.size();
 }
 
 /// True when the keyword is an OFF header: [ST][C][N][4][n]OFF.
-bool IsOFFKeyword(const std::string& tok, bool& fourD, bool& nDim)
+bool IsOFFKeyword(std::string_view tok, bool& fourD, bool& nDim)
 {
   fourD = false;
   nDim = false;
@@ -93,10 +134,10 @@ bool IsOFFKeyword(const std::string& tok, bool& fourD, bool& nDim)
   {
     return false;
   }
-  std::string prefix = tok.substr(0, tok.size() - 3);
+  std::string_view prefix = tok.substr(0, tok.size() - 3);
   if (prefix.rfind("ST", 0) == 0)
   {
-    prefix.erase(0, 2);
+    prefix.remove_prefix(2);
   }
   for (char c : prefix)
   {
@@ -131,7 +172,7 @@ bool Continue(const ProgressCallback& progress, double fraction)
 void ParseOFF(std::istream& in, OFFMesh& mesh, const ProgressCallback& progress)
 {
   OFFLines lines(in);
-  std::vector<std::string> tok;
+  std::vector<std::string_view> tok;
   auto fail = [&](const std::string& what) {
     std::ostringstream os;
     os << "line " << lines.LineNumber << ": " << what;
@@ -154,7 +195,7 @@ void ParseOFF(std::istream& in, OFFMesh& mesh, const ProgressCallback& progress)
     }
     if (fourD)
     {
-      fail("4D OFF files (" + tok[0] + ") are not supported");
+      fail("4D OFF files (" + std::string(tok[0]) + ") are not supported");
       return;
     }
     countStart = 1;
@@ -194,7 +235,7 @@ void ParseOFF(std::istream& in, OFFMesh& mesh, const ProgressCallback& progress)
     long long dummy = 0;
     if (!ParseInteger(tok[0], dummy))
     {
-      fail("not an OFF file: expected the keyword OFF (or the counts), found '" + tok[0] + "'");
+      fail("not an OFF file: expected the keyword OFF (or the counts), found '" + std::string(tok[0]) + "'");
       return;
     }
   }
@@ -211,7 +252,7 @@ void ParseOFF(std::istream& in, OFFMesh& mesh, const ProgressCallback& progress)
     long long ne = 0;
     if (!ParseInteger(tok[countStart + 2], ne))
     {
-      fail("the edge count '" + tok[countStart + 2] + "' is not an integer");
+      fail("the edge count '" + std::string(tok[countStart + 2]) + "' is not an integer");
       return;
     }
   }
@@ -345,7 +386,7 @@ void ParseOFF(std::istream& in, OFFMesh& mesh, const ProgressCallback& progress)
 bool IsOFFHeader(std::istream& in)
 {
   OFFLines lines(in);
-  std::vector<std::string> tok;
+  std::vector<std::string_view> tok;
   bool fourD = false, nDim = false;
   return lines.Next(tok) && IsOFFKeyword(tok[0], fourD, nDim);
 }
