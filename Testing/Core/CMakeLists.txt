@@ -22,7 +22,8 @@ set(meshseg_core_tests
   TestShortestPaths
   TestSmoothing
   TestBenchmarkLibrary
-  TestTopology)
+  TestTopology
+  TestTriangulationInvariance)
 foreach (_t IN LISTS meshseg_core_tests)
   add_executable(MeshSegCore${_t} ${_t}.cxx)
   target_link_libraries(MeshSegCore${_t} PRIVATE MeshSegCore MeshSegTestSupport

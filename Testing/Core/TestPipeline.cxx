@@ -28,6 +28,7 @@ using namespace meshseg;
 using meshseg::testing::CapsuleSdf;
 using meshseg::testing::MarchingTetrahedra;
 using meshseg::testing::Mesh;
+using meshseg::testing::RandError;
 using meshseg::testing::Sdf;
 
 namespace
@@ -94,12 +95,6 @@ Shape Dumbbell(double h = 0.05, double leftRadius = 0.8)
     return CapsuleSdf(p, Eigen::Vector3d(-1.0, 0, 0), Eigen::Vector3d(1.0, 0, 0), 0.3);
   });
   return Build(parts, Eigen::Vector3d(-2.5, -1.0, -1.0), Eigen::Vector3d(2.5, 1.0, 1.0), h);
-}
-
-double RandError(const Mesh& m, const std::vector<Index>& labels, const std::vector<int>& truth)
-{
-  return CompareSegmentations(m.V, m.F, std::vector<int>(labels.begin(), labels.end()), truth)
-    .RandIndexComplement;
 }
 
 void ExpectContiguous(const PipelineResult& r, Index nv, Index nf)

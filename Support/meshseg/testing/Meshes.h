@@ -439,6 +439,79 @@ inline Mesh RandomlyFlipFaces(Mesh m, unsigned seed = 7)
   return m;
 }
 
+/**
+ * The same surface under another triangulation: in one pass over the
+ * interior edges in random order (seeded), each edge whose two triangles
+ * bend by less than `maxBend` radians and are untouched so far is flipped
+ * with probability `fraction` (its quad's other diagonal taken instead),
+ * unless that diagonal is an edge already or a new triangle would turn over.
+ * The vertices, their order and the orientation are kept.
+ */
+inline Mesh RandomEdgeFlips(const Mesh& m, double fraction, double maxBend, unsigned seed)
+{
+  Triangles F = m.F;
+  const auto key = [](int a, int b) {
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::pair<int, int>>> edgeFaces; // face, corner of the edge's start
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edgeFaces[key(F(f, k), F(f, (k + 1) % 3))].emplace_back(static_cast<int>(f), k);
+    }
+  }
+  std::vector<std::uint64_t> edges;
+  for (const auto& e : edgeFaces)
+  {
+    if (e.second.size() == 2)
+    {
+      edges.push_back(e.first);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::mt19937 rng(seed);
+  std::shuffle(edges.begin(), edges.end(), rng);
+  std::vector<char> touched(static_cast<std::size_t>(F.rows()), 0);
+  const auto normal = [&](int a, int b, int c) {
+    const Eigen::Vector3d u = (m.V.row(b) - m.V.row(a)).transpose(), v = (m.V.row(c) - m.V.row(a)).transpose();
+    return u.cross(v);
+  };
+  for (std::uint64_t e : edges)
+  {
+    const auto& faces = edgeFaces[e];
+    const int f1 = faces[0].first, f2 = faces[1].first;
+    if (touched[f1] || touched[f2] || Uniform01(rng) >= fraction)
+    {
+      continue;
+    }
+    // f1 = (a, b, c) and f2 = (b, a, d): the quad a, d, b, c.
+    const int k1 = faces[0].second;
+    const int a = F(f1, k1), b = F(f1, (k1 + 1) % 3), c = F(f1, (k1 + 2) % 3);
+    int d = -1;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (F(f2, k) != a && F(f2, k) != b)
+      {
+        d = F(f2, k);
+      }
+    }
+    const Eigen::Vector3d n1 = normal(a, b, c), n2 = normal(b, a, d);
+    const Eigen::Vector3d m1 = normal(a, d, c), m2 = normal(d, b, c);
+    const double bend = std::acos(std::clamp(n1.normalized().dot(n2.normalized()), -1.0, 1.0));
+    if (d < 0 || d == c || bend >= maxBend || edgeFaces.count(key(c, d)) || m1.dot(n1 + n2) <= 0.0 ||
+      m2.dot(n1 + n2) <= 0.0)
+    {
+      continue;
+    }
+    F.row(f1) << a, d, c;
+    F.row(f2) << d, b, c;
+    edgeFaces[key(c, d)] = { { f1, 2 }, { f2, 1 } };
+    touched[f1] = touched[f2] = 1;
+  }
+  return { m.V, F };
+}
+
 /// Total area of a mesh (sum of triangle areas).
 inline double MeshArea(const Mesh& m)
 {
