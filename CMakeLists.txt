@@ -215,6 +215,11 @@ set(MESHSEG_PLUGIN_FILE "${CMAKE_BINARY_DIR}/lib/paraview-plugins/MeshSeg/MeshSe
 # relative to itself.
 set(MESHSEG_INCLUDE_INSTALL_DIR "include/MeshSeg")
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+# Every install rule names one of two components, the two Debian packages
+# (CMake/MeshSegPackaging.cmake): `core` (the VTK-free core, its headers and
+# CMake package MeshSegCore, the Python module meshseg_core) and `meshseg`
+# (everything of VTK and ParaView). The core is installed by this build too.
+set(MESHSEG_INSTALL_CORE ON)
 
 set(_meshseg_module_tests "${BUILD_TESTING}")
 if (MESHSEG_ENABLE_FUZZING)
@@ -235,6 +240,9 @@ vtk_module_build(
   CMAKE_DESTINATION           "lib/cmake/MeshSeg"
   HEADERS_DESTINATION         "${MESHSEG_INCLUDE_INSTALL_DIR}"
   HIERARCHY_DESTINATION       "lib/vtk/hierarchy/MeshSeg"
+  HEADERS_COMPONENT           meshseg
+  TARGETS_COMPONENT           meshseg
+  LICENSE_COMPONENT           meshseg
   TEST_DIRECTORY_NAME         "../Testing"
   TEST_INPUT_DATA_DIRECTORY   "${CMAKE_CURRENT_SOURCE_DIR}/Testing"
   TEST_OUTPUT_DATA_DIRECTORY  "${CMAKE_CURRENT_SOURCE_DIR}/Testing"
@@ -249,7 +257,8 @@ if (MESHSEG_WRAP_PYTHON)
     CMAKE_DESTINATION     "lib/cmake/MeshSeg"
     LIBRARY_DESTINATION   "lib"
     INSTALL_HEADERS       OFF
-    BUILD_STATIC          OFF)
+    BUILD_STATIC          OFF
+    COMPONENT             meshseg)
   # The package's __init__.py imports the wrapped module's classes.
   configure_file(
     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Python/__init__.py.in"
@@ -257,7 +266,7 @@ if (MESHSEG_WRAP_PYTHON)
   configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Filters/Python/arrays.py"
     "${MESHSEG_PYTHONPATH}/meshseg/arrays.py" COPYONLY)
   install(FILES "${MESHSEG_PYTHONPATH}/meshseg/__init__.py" "${MESHSEG_PYTHONPATH}/meshseg/arrays.py"
-    DESTINATION "lib/python3/dist-packages/meshseg")
+    DESTINATION "lib/python3/dist-packages/meshseg" COMPONENT meshseg)
 endif ()
 
 # The numpy-only module meshseg_core over the core (Python/), also built
@@ -280,6 +289,8 @@ if (MESHSEG_HAVE_PARAVIEW AND NOT MESHSEG_ENABLE_FUZZING)
     AUTOLOAD              MeshSeg
     ADD_INSTALL_RPATHS    ON
     INSTALL_HEADERS       OFF
+    PLUGINS_COMPONENT     meshseg
+    TARGET_COMPONENT      meshseg
     TARGET                MeshSeg::Plugins)
 endif ()
 
@@ -293,9 +304,10 @@ configure_package_config_file("${CMAKE_CURRENT_SOURCE_DIR}/CMake/MeshSegConfig.c
 write_basic_package_version_file("${CMAKE_BINARY_DIR}/CMakeFiles/MeshSegConfigVersion.cmake"
   VERSION "${MeshSeg_VERSION}" COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_BINARY_DIR}/CMakeFiles/MeshSegConfig.cmake" "${CMAKE_BINARY_DIR}/CMakeFiles/MeshSegConfigVersion.cmake"
-  DESTINATION "lib/cmake/MeshSeg")
-install(FILES LICENSE README.md DESTINATION "share/doc/meshseg")
-install(DIRECTORY Examples/Python/ DESTINATION "share/doc/meshseg/examples" FILES_MATCHING PATTERN "*.py")
+  DESTINATION "lib/cmake/MeshSeg" COMPONENT meshseg)
+install(FILES LICENSE README.md DESTINATION "share/doc/meshseg" COMPONENT meshseg)
+install(DIRECTORY Examples/Python/ DESTINATION "share/doc/meshseg/examples" COMPONENT meshseg
+  FILES_MATCHING PATTERN "*.py")
 if (MESHSEG_HAVE_PARAVIEW)
   include(CMake/MeshSegPackaging.cmake)
 endif ()

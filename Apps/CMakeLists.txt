@@ -27,4 +27,4 @@ vtk_module_autoinit(TARGETS meshseg MODULES VTK::RenderingOpenGL2 VTK::Interacti
   VTK::RenderingFreeType VTK::RenderingContextOpenGL2)
 # Installed, it finds libMeshSegFilters in ../lib (and VTK where it was linked).
 set_target_properties(meshseg PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
-install(TARGETS meshseg RUNTIME DESTINATION "bin")
+install(TARGETS meshseg RUNTIME DESTINATION "bin" COMPONENT meshseg)

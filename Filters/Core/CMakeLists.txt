@@ -57,19 +57,25 @@ if (DEFINED MeshSeg_VERSION)
 endif ()
 
 # The CMake package MeshSegCore (find_package(MeshSegCore) gives
-# MeshSeg::Core), installed by the core-only build (CMake/MeshSegCoreOnly.cmake).
+# MeshSeg::Core), installed by both builds as the install component `core`
+# (the Debian package meshseg-core, CMake/MeshSegPackaging.cmake), with the
+# licence in share/doc/meshseg-core (each Debian package has its own).
 if (MESHSEG_INSTALL_CORE)
   include(CMakePackageConfigHelpers)
   set_target_properties(MeshSegCore PROPERTIES EXPORT_NAME Core)
   install(TARGETS MeshSegCore EXPORT MeshSegCoreTargets
-    ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-  install(DIRECTORY meshseg/ DESTINATION "include/MeshSeg/meshseg" FILES_MATCHING PATTERN "*.h")
+    ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT core)
+  install(DIRECTORY meshseg/ DESTINATION "include/MeshSeg/meshseg" COMPONENT core
+    FILES_MATCHING PATTERN "*.h")
   set(_meshseg_core_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/MeshSegCore")
-  install(EXPORT MeshSegCoreTargets NAMESPACE MeshSeg:: DESTINATION "${_meshseg_core_cmake_dir}")
+  install(EXPORT MeshSegCoreTargets NAMESPACE MeshSeg:: DESTINATION "${_meshseg_core_cmake_dir}"
+    COMPONENT core)
   configure_package_config_file("${PROJECT_SOURCE_DIR}/CMake/MeshSegCoreConfig.cmake.in"
     "${CMAKE_CURRENT_BINARY_DIR}/MeshSegCoreConfig.cmake" INSTALL_DESTINATION "${_meshseg_core_cmake_dir}")
   write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/MeshSegCoreConfigVersion.cmake"
     VERSION "${MeshSeg_VERSION}" COMPATIBILITY SameMinorVersion)
   install(FILES "${CMAKE_CURRENT_BINARY_DIR}/MeshSegCoreConfig.cmake"
-    "${CMAKE_CURRENT_BINARY_DIR}/MeshSegCoreConfigVersion.cmake" DESTINATION "${_meshseg_core_cmake_dir}")
+    "${CMAKE_CURRENT_BINARY_DIR}/MeshSegCoreConfigVersion.cmake" DESTINATION "${_meshseg_core_cmake_dir}"
+    COMPONENT core)
+  install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "share/doc/meshseg-core" COMPONENT core)
 endif ()

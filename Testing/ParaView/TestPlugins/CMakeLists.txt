@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The test-only ParaView plugin (../AbortClicker), built into
 # <build>/lib/paraview-test-plugins. This folder is added EXCLUDE_FROM_ALL, so
-# that `cmake --install` and the Debian package leave the plugin out.
+# that `cmake --install` and the Debian packages leave the plugin out; its
+# install rules are named by a component of their own, `tests`, which no
+# package holds (CMake/MeshSegPackaging.cmake).
 paraview_plugin_scan(
   PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/../AbortClicker/paraview.plugin"
   PROVIDES_PLUGINS  _meshseg_test_plugins
@@ -11,4 +13,6 @@ paraview_plugin_build(
   AUTOLOAD              ""
   LIBRARY_SUBDIRECTORY  "paraview-test-plugins"
   TARGET                MeshSeg::TestPlugins
+  PLUGINS_COMPONENT     tests
+  TARGET_COMPONENT      tests
   INSTALL_HEADERS       OFF)
