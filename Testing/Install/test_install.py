@@ -1,8 +1,12 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Installs the build into a temporary prefix and uses it from there, as a
-user would: a C++ project outside the tree built with find_package(MeshSeg),
-the installed tool, the installed Python package (the build tree off the
-paths) and the installed ParaView plugin in pvbatch (through PV_PLUGIN_PATH
-and through its plugin configuration file).
+user would: C++ projects outside the tree built with find_package(MeshSeg)
+and find_package(MeshSegCore), the installed tool, the installed Python
+package (the build tree off the paths) and the installed ParaView plugin in
+pvbatch (through PV_PLUGIN_PATH and through its plugin configuration file).
+Also installs each install component alone (`core`, the Debian package
+meshseg-core; `meshseg` and `development`, the package meshseg): together
+they hold every file, and no file is in both packages.
 
 usage: test_install.py CMAKE BUILD_DIR SOURCE_DIR TEMP_DIR PYTHON PVBATCH
 """
@@ -45,6 +49,25 @@ for wanted in ("bin/meshseg", "lib/libMeshSegFilters.so", "lib/cmake/MeshSeg/Mes
                "include/MeshSeg/vtkMeshSegPointGuidedSegmentation.h", "share/doc/meshseg/LICENSE"):
     check(wanted in files, "installed: " + wanted)
 check(not any("TestAbortClicker" in f or "paraview-test-plugins" in f for f in files), "the test plugin is not installed")
+for wanted in ("lib/libMeshSegCore.a", "lib/cmake/MeshSegCore/MeshSegCoreConfig.cmake",
+               "include/MeshSeg/meshseg/Segmenter.h", "lib/python3/dist-packages/meshseg_core/__init__.py",
+               "share/doc/meshseg-core/LICENSE"):
+    check(wanted in files, "installed: " + wanted)
+
+# The install components: core (package meshseg-core), meshseg and
+# development (package meshseg; CMake/MeshSegPackaging.cmake).
+parts = {}
+for component in ("core", "meshseg", "development"):
+    part = os.path.join(tmp, "component-" + component)
+    p = run([cmake, "--install", build, "--prefix", part, "--component", component])
+    parts[component] = set(os.path.relpath(os.path.join(d, f), part) for d, _, fs in os.walk(part) for f in fs)
+    check(p.returncode == 0 and parts[component], "cmake --install --component %s: %d files" % (component, len(parts[component])))
+both = parts["core"] & (parts["meshseg"] | parts["development"])
+check(not both, "no file in both packages' components: %s" % sorted(both)[:5])
+left = set(files) - parts["core"] - parts["meshseg"] - parts["development"]
+check(not left, "the components hold every installed file: missing %s" % sorted(left)[:5])
+check(not any("vtk" in f.lower() or "paraview" in f.lower() or f.startswith("bin/") for f in parts["core"]),
+      "the core component holds nothing of VTK or ParaView")
 
 # The installed tool, without the build tree's libraries.
 p = run([os.path.join(prefix, "bin", "meshseg"), "segment", cup, "--stats"], env=env, cwd=tmp)
@@ -62,6 +85,18 @@ if p.returncode == 0:
     p = run([os.path.join(consumer, "segment_mesh"), cup], env=env, cwd=tmp)
     check(p.returncode == 0 and p.stdout.split() == ["faces", "6000", "segments", str(tool.get("segments"))],
           "the outside program segments the cup as the tool does: " + p.stdout.strip())
+
+# The installed core's CMake package, in a project of its own.
+consumer = os.path.join(tmp, "core-consumer")
+p = run([cmake, "-S", os.path.join(source, "Testing", "Install", "CoreConsumer"), "-B", consumer, "-G", "Ninja",
+         "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_PREFIX_PATH=" + prefix], env=env)
+check(p.returncode == 0, "find_package(MeshSegCore) configures an outside project")
+p = run([cmake, "--build", consumer], env=env) if p.returncode == 0 else p
+check(p.returncode == 0, "the outside project builds against MeshSeg::Core")
+if p.returncode == 0:
+    p = run([os.path.join(consumer, "segment_mesh_core"), cup], env=env, cwd=tmp)
+    check(p.returncode == 0 and p.stdout.split()[:3] == ["faces", "6000", "segments"] and int(p.stdout.split()[3]) > 0,
+          "the outside core program segments the cup: " + p.stdout.strip())
 
 # The installed Python package, the build tree off the paths.
 pyenv = dict(env, PYTHONPATH=os.path.join(prefix, "lib", "python3", "dist-packages"))
