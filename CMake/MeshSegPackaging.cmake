@@ -1,11 +1,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The Debian packages: `cpack -G DEB` in the build folder makes two, one per
 # component group (every install rule of the project names a component):
-#  - meshseg-core_<version>_<arch>.deb (component `core`): the VTK-free core
+#  - meshseg-core_<version>_<arch>.deb (group `core`): the VTK-free core
 #    (static library, headers, CMake package MeshSegCore) and the numpy-only
 #    Python module meshseg_core; it needs the C++ runtime, python3 and
 #    python3-numpy, nothing of VTK or ParaView;
-#  - meshseg_<version>_<arch>.deb (component `meshseg`): the VTK module with
+#  - meshseg_<version>_<arch>.deb (group `meshseg`): the VTK module with
 #    its headers and CMake package MeshSeg, the Python package meshseg, the
 #    ParaView plugin (with a profile script that names it to ParaView) and the
 #    tool; it depends on meshseg-core of the same version.
@@ -44,8 +44,8 @@ set(CPACK_DEBIAN_FILE_NAME "DEB-DEFAULT")
 unset(CPACK_PACKAGE_DESCRIPTION_SUMMARY)
 
 # The package of group core, meshseg-core (CPACK_DEBIAN_<GROUP>_* below).
-# The extension module is built for this Python (its file name
-# says cpython-3XY); numpy is only used at run time (no numpy ABI).
+# The extension module is built for this Python (its file name says
+# cpython-3XY); numpy is only used at run time (no numpy ABI).
 set(_meshseg_python "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}")
 math(EXPR _meshseg_python_next "${Python3_VERSION_MINOR} + 1")
 set(CPACK_DEBIAN_CORE_PACKAGE_NAME "meshseg-core")
@@ -57,8 +57,9 @@ set(CPACK_DEBIAN_CORE_PACKAGE_DEPENDS
 set(CPACK_DEBIAN_CORE_PACKAGE_RECOMMENDS "libeigen3-dev")
 set(CPACK_DEBIAN_CORE_PACKAGE_SECTION "science")
 
-# The package of group meshseg, meshseg. dpkg-shlibdeps pins paraview to the version built against (the
-# module cannot load into another VTK); Python needs ParaView's vtkmodules.
+# The package of group meshseg, meshseg. dpkg-shlibdeps pins paraview to
+# the version built against (the module cannot load into another VTK);
+# Python needs ParaView's vtkmodules.
 set(CPACK_DEBIAN_MESHSEG_PACKAGE_NAME "meshseg")
 set(CPACK_DEBIAN_MESHSEG_FILE_NAME "DEB-DEFAULT")
 set(CPACK_DEBIAN_MESHSEG_PACKAGE_SHLIBDEPS ON)
