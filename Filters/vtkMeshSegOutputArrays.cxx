@@ -3,6 +3,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -20,23 +21,49 @@
 
 namespace
 {
-void AddScalar(vtkPolyData* output, const char* name, const std::vector<double>& values)
+/// Per point of `mesh`, whether a polygon or strip uses it.
+std::vector<char> PointsOfFaces(vtkPolyData* mesh)
+{
+  std::vector<char> used(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
+  for (vtkCellArray* cells : { mesh->GetPolys(), mesh->GetStrips() })
+  {
+    vtkDataArray* ids = cells ? cells->GetConnectivityArray() : nullptr;
+    for (vtkIdType i = 0; ids && i < ids->GetNumberOfValues(); ++i)
+    {
+      used[static_cast<std::size_t>(ids->GetComponent(i, 0))] = 1;
+    }
+  }
+  return used;
+}
+
+/// A point array of the measured geometry: NaN where no face uses the point
+/// (a value measured on no surface), else `values`.
+void AddMeasured(vtkPolyData* output, const char* name, const double* values, int components,
+  const std::vector<char>& used)
 {
   vtkNew<vtkDoubleArray> a;
   a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(output->GetNumberOfPoints());
+  double* out = a->GetPointer(0);
+  for (std::size_t p = 0; p < used.size(); ++p)
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      out[p * components + c] = used[p] ? values[p * components + c] : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
   output->GetPointData()->AddArray(a);
 }
 
-void AddVector(vtkPolyData* output, const char* name, const meshseg::Points& values)
+void AddScalar(vtkPolyData* output, const char* name, const std::vector<double>& values, const std::vector<char>& used)
 {
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(3);
-  a->SetNumberOfTuples(values.rows());
-  std::copy(values.data(), values.data() + values.size(), a->GetPointer(0));
-  output->GetPointData()->AddArray(a);
+  AddMeasured(output, name, values.data(), 1, used);
+}
+
+void AddVector(vtkPolyData* output, const char* name, const meshseg::Points& values, const std::vector<char>& used)
+{
+  AddMeasured(output, name, values.data(), 3, used);
 }
 }
 
@@ -44,24 +71,26 @@ namespace vtkMeshSegInternal
 {
 void AddCurvatureArrays(vtkPolyData* output, const meshseg::CurvatureResult& result, bool directions)
 {
-  AddScalar(output, "MinimumCurvature", result.MinCurvature);
-  AddScalar(output, "MaximumCurvature", result.MaxCurvature);
-  AddScalar(output, "MeanCurvature", result.Mean);
-  AddScalar(output, "GaussCurvature", result.Gauss);
-  AddScalar(output, "AbsoluteCurvature", result.Absolute);
-  AddScalar(output, "ShapeIndex", result.ShapeIndex);
+  const std::vector<char> used = PointsOfFaces(output);
+  AddScalar(output, "MinimumCurvature", result.MinCurvature, used);
+  AddScalar(output, "MaximumCurvature", result.MaxCurvature, used);
+  AddScalar(output, "MeanCurvature", result.Mean, used);
+  AddScalar(output, "GaussCurvature", result.Gauss, used);
+  AddScalar(output, "AbsoluteCurvature", result.Absolute, used);
+  AddScalar(output, "ShapeIndex", result.ShapeIndex, used);
   if (directions)
   {
-    AddVector(output, "MinimumCurvatureDirection", result.MinDirection);
-    AddVector(output, "MaximumCurvatureDirection", result.MaxDirection);
+    AddVector(output, "MinimumCurvatureDirection", result.MinDirection, used);
+    AddVector(output, "MaximumCurvatureDirection", result.MaxDirection, used);
   }
   output->GetPointData()->SetActiveScalars("MeanCurvature");
 }
 
 void AddFeaturePointArrays(vtkPolyData* output, const meshseg::FeaturePointResult& result)
 {
-  AddScalar(output, "AverageGeodesicDistance", result.AverageGeodesicDistance);
-  AddScalar(output, "NormalizedAverageGeodesicDistance", result.NormalizedAverageGeodesicDistance);
+  const std::vector<char> used = PointsOfFaces(output);
+  AddScalar(output, "AverageGeodesicDistance", result.AverageGeodesicDistance, used);
+  AddScalar(output, "NormalizedAverageGeodesicDistance", result.NormalizedAverageGeodesicDistance, used);
   vtkNew<vtkUnsignedCharArray> feature;
   feature->SetName("FeaturePoint");
   feature->SetNumberOfTuples(static_cast<vtkIdType>(result.FeaturePoint.size()));

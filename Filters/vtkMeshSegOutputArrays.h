@@ -29,12 +29,12 @@ namespace vtkMeshSegInternal
  * Point arrays MinimumCurvature, MaximumCurvature, MeanCurvature,
  * GaussCurvature, AbsoluteCurvature, ShapeIndex and, with `directions`,
  * MinimumCurvatureDirection and MaximumCurvatureDirection; MeanCurvature
- * becomes the active scalars.
+ * becomes the active scalars. NaN at points no face uses.
  */
 void AddCurvatureArrays(vtkPolyData* output, const meshseg::CurvatureResult& result, bool directions);
 
 /// Point arrays AverageGeodesicDistance, NormalizedAverageGeodesicDistance
-/// (the active scalars) and FeaturePoint.
+/// (the active scalars; NaN at points no face uses) and FeaturePoint.
 void AddFeaturePointArrays(vtkPolyData* output, const meshseg::FeaturePointResult& result);
 
 /**

@@ -333,6 +333,28 @@ void TestUnusedPoints()
       CHECK(points->GetTuple1(p) == expected, what << ": point " << p << " has label "
           << points->GetTuple1(p) << ", expected " << expected);
     }
+    // What is measured on the surface has no value at a point off it; the
+    // points on it have the values of the mesh without the extra points.
+    for (const char* name : { "MeanCurvature", "ShapeIndex", "AverageGeodesicDistance" })
+    {
+      vtkDataArray* measured = b->GetPointData()->GetArray(name);
+      vtkDataArray* reference = a->GetPointData()->GetArray(name);
+      bool offSurfaceNaN = measured && reference && measured->GetNumberOfTuples() == n + extra;
+      bool onSurfaceSame = offSurfaceNaN;
+      for (vtkIdType p = 0; offSurfaceNaN && p < n + extra; ++p)
+      {
+        if (p < n)
+        {
+          onSurfaceSame = onSurfaceSame && measured->GetTuple1(p) == reference->GetTuple1(p);
+        }
+        else
+        {
+          offSurfaceNaN = std::isnan(measured->GetTuple1(p));
+        }
+      }
+      CHECK(offSurfaceNaN, what << ": " << name << " is NaN at the points no face uses");
+      CHECK(onSurfaceSame, what << ": " << name << " on the surface is that of the mesh without them");
+    }
   }
 }
 } // namespace

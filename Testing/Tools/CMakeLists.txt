@@ -25,6 +25,13 @@ add_test(NAME MeshSegTool-batch
           "${CMAKE_BINARY_DIR}/Testing/Temporary/batch")
 set_tests_properties(MeshSegTool-batch PROPERTIES LABELS "tool" PROCESSORS 2)
 
+# meshseg batch killed mid-run with its workers, then started again.
+add_test(NAME MeshSegTool-batch-resume
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_batch_resume.py"
+          "$<TARGET_FILE:meshseg>" "${CMAKE_CURRENT_SOURCE_DIR}/../../Data"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary/batch-resume")
+set_tests_properties(MeshSegTool-batch-resume PROPERTIES LABELS "tool" TIMEOUT 300)
+
 # Seeded byte mutants of valid PLY files through `meshseg info`: status 0 or
 # 1, never a signal or a hang (mutants.py makes them).
 add_test(NAME MeshSegTool-mutants
