@@ -104,10 +104,14 @@ int vtkMeshSegPointGuidedSegmentation::FillOutputPortInformation(int port, vtkIn
 int vtkMeshSegPointGuidedSegmentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Under MPI, rank 0 runs this again, nested, on the gathered mesh; the
+  // outer call splits its own piece, so the nested one does not split.
+  ++this->RequestDepth;
   const int status = this->Superclass::RequestData(request, inputVector, outputVector);
+  --this->RequestDepth;
   auto* blocks = vtkPartitionedDataSetCollection::GetData(outputVector, 2);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!blocks)
+  if (!blocks || this->RequestDepth > 0)
   {
     return status;
   }

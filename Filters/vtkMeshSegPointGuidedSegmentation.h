@@ -210,6 +210,7 @@ private:
   std::unique_ptr<CachedStages> Cache;
   vtkMTimeType OptionsTime = 0; // of the last change that invalidates Cache
   bool KeepingCachedStages = false;
+  int RequestDepth = 0; // RequestData calls under way (nested on rank 0 under MPI)
   /// Modified() for a change that leaves the cached stages valid
   /// (NumberOfSegments, GenerateSegmentBlocks).
   void ModifiedKeepingCachedStages();

@@ -101,6 +101,16 @@ assert count == ref_count, (count, ref_count)
 print("with global ids: the labels of all %d cells equal the one-process labels (%d segments)"
       % (len(labels), count))
 
+# Segments as blocks: each rank splits its own piece (rank 0 once, not also
+# the gathered mesh), so the blocks hold every cell of every rank.
+with_blocks = PointGuidedSegmentation(Input=surface, SegmentsAsBlocks=1)  # noqa: F405
+with_blocks.UpdatePipeline()
+blocks = with_blocks.GetDataInformation(2)
+assert blocks.GetNumberOfCells() == len(labels) and blocks.GetNumberOfDataSets() >= count, (
+    blocks.GetNumberOfCells(), len(labels), blocks.GetNumberOfDataSets(), count)
+print("segments as blocks: %d pieces of segments holding the %d cells of both ranks"
+      % (blocks.GetNumberOfDataSets(), blocks.GetNumberOfCells()))
+
 curvatures = sm.Fetch(CurvaturesTwoRing(Input=surface))  # noqa: F405
 mean = array(curvatures, "MeanCurvature", cells=False)
 assert np.array_equal(mean, ref_mean[array(curvatures, "GlobalPointIds", cells=False)])
