@@ -46,6 +46,7 @@ list(TRANSFORM private_sources APPEND ".cxx")
 set(private_headers ${private_names})
 list(TRANSFORM private_headers PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
 list(TRANSFORM private_headers APPEND ".h")
+list(APPEND private_headers "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegPolygonCells.h") # header only
 
 vtk_module_add_module(MeshSeg::Filters
   CLASSES ${classes}

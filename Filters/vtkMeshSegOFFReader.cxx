@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegOFFReader.h"
 
+#include "vtkMeshSegPolygonCells.h"
 #include "vtkMeshSegProgress.h"
 
 #include "meshseg/OFFFile.h"
 
-#include "vtkCellArray.h"
 #include "vtkErrorCode.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -97,15 +96,7 @@ int vtkMeshSegOFFReader::RequestData(
     static_cast<double*>(points->GetData()->GetVoidPointer(0)));
   output->SetPoints(points);
 
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(mesh.Offsets.size()));
-  std::copy(mesh.Offsets.begin(), mesh.Offsets.end(), offsets->GetPointer(0));
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(mesh.Connectivity.size()));
-  std::copy(mesh.Connectivity.begin(), mesh.Connectivity.end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-  output->SetPolys(polys);
+  output->SetPolys(vtkMeshSegInternal::PolygonCells(mesh.Offsets, mesh.Connectivity));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -2,11 +2,10 @@
 #include "vtkMeshSegPLYMesh.h"
 
 #include "vtkMeshSegPLYValues.h"
+#include "vtkMeshSegPolygonCells.h"
 
-#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -429,17 +428,8 @@ bool ReadData(const char* data, std::size_t size, const Header& header, vtkPolyD
       cells.Connectivity.end(), cells.StripTriangles.begin() + t, cells.StripTriangles.begin() + t + 3);
     cells.Offsets.push_back(static_cast<vtkIdType>(cells.Connectivity.size()));
   }
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(cells.Offsets.size()));
-  std::copy(cells.Offsets.begin(), cells.Offsets.end(), offsets->GetPointer(0));
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(cells.Connectivity.size()));
-  std::copy(cells.Connectivity.begin(), cells.Connectivity.end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-
   mesh->SetPoints(points);
-  mesh->SetPolys(polys);
+  mesh->SetPolys(vtkMeshSegInternal::PolygonCells(cells.Offsets, cells.Connectivity));
   for (const auto& array : vertexPlan.Arrays)
   {
     mesh->GetPointData()->AddArray(array);
