@@ -3,9 +3,7 @@
 
 #include "Commands.h"
 
-#include "vtkMeshSegOFFReader.h"
-#include "vtkMeshSegPLYReader.h"
-#include "vtkMeshSegValidateMesh.h"
+#include "vtkMeshSegMeshReader.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
@@ -16,17 +14,13 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkTriangleFilter.h"
 #include "vtkExecutive.h"
-#include "vtkGenericDataObjectReader.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
 #include "vtkOBJWriter.h"
 #include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataWriter.h"
-#include "vtkSTLReader.h"
 #include "vtkSTLWriter.h"
 #include "vtkTriangleStrip.h"
-#include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <algorithm>
@@ -64,24 +58,6 @@ struct ErrorCounter
     }
   }
 };
-
-/// Runs `reader`, then checks what it returned (finite points, cells of
-/// the right sizes with point ids in range, arrays of the right lengths)
-/// before any filter reads it.
-vtkSmartPointer<vtkPolyData> RunReader(vtkAlgorithm* reader, const std::string& path, std::string& error)
-{
-  std::string message;
-  vtkNew<vtkMeshSegValidateMesh> validate;
-  validate->SetInputConnection(reader->GetOutputPort());
-  if (!RunAlgorithm(reader, message) || !RunAlgorithm(validate, message))
-  {
-    error = "cannot read '" + path + "': " + message;
-    return nullptr;
-  }
-  vtkSmartPointer<vtkPolyData> mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->ShallowCopy(validate->GetOutput());
-  return mesh;
-}
 } // namespace
 
 bool RunQuietly(const std::function<bool()>& call, vtkObject* object, std::string& error)
@@ -180,76 +156,17 @@ std::string Extension(const std::string& path)
   return ext;
 }
 
-namespace
-{
-/// vtkMeshSegPLYReader (faces and triangle strips); a file without either
-/// is refused with what it holds.
-vtkSmartPointer<vtkPolyData> ReadPLY(const std::string& path, std::string& error)
-{
-  vtkNew<vtkMeshSegPLYReader> reader;
-  reader->SetFileName(path.c_str());
-  vtkSmartPointer<vtkPolyData> mesh = RunReader(reader, path, error);
-  if (mesh && mesh->GetNumberOfPolys() == 0 && mesh->GetNumberOfPoints() > 0)
-  {
-    error = "'" + path + "' has no faces: its elements are " + reader->GetElementSummary() +
-      "; faces are read from an element 'face' or 'tristrips'";
-    return nullptr;
-  }
-  return mesh;
-}
-}
-
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& error)
 {
-  if (!std::ifstream(path))
+  vtkNew<vtkMeshSegMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  if (!RunAlgorithm(reader, error))
   {
-    error = "cannot open '" + path + "'";
     return nullptr;
   }
-  const std::string ext = Extension(path);
-  if (ext == "off")
-  {
-    vtkNew<vtkMeshSegOFFReader> r;
-    r->SetFileName(path.c_str());
-    return RunReader(r, path, error);
-  }
-  if (ext == "ply")
-  {
-    return ReadPLY(path, error);
-  }
-  if (ext == "obj")
-  {
-    vtkNew<vtkOBJReader> r;
-    r->SetFileName(path.c_str());
-    return RunReader(r, path, error);
-  }
-  if (ext == "stl")
-  {
-    vtkNew<vtkSTLReader> r;
-    r->SetFileName(path.c_str());
-    return RunReader(r, path, error);
-  }
-  if (ext == "vtp")
-  {
-    vtkNew<vtkXMLPolyDataReader> r;
-    r->SetFileName(path.c_str());
-    return RunReader(r, path, error);
-  }
-  if (ext == "vtk")
-  {
-    vtkNew<vtkGenericDataObjectReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
-    if (!r->IsFilePolyData())
-    {
-      error = "'" + path + "' is a legacy VTK file but not polydata; extract its surface first";
-      return nullptr;
-    }
-    return RunReader(r, path, error);
-  }
-  error = "unknown mesh format '." + ext + "' of '" + path +
-    "' (known: .off .ply .obj .stl .vtp .vtk)";
-  return nullptr;
+  vtkSmartPointer<vtkPolyData> mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->ShallowCopy(reader->GetOutput());
+  return mesh;
 }
 
 bool IsMeshFormat(const std::string& ext)

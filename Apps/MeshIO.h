@@ -18,8 +18,8 @@ std::string Extension(const std::string& path);
 
 /**
  * Reads .off, .ply, .obj, .stl, .vtp or .vtk (legacy, polydata only) by
- * extension. On failure returns nullptr and sets `error` to a message naming
- * the file; VTK's own error messages go to standard error.
+ * extension and checks it: vtkMeshSegMeshReader. On failure returns nullptr
+ * and sets `error` to the reader's message, which names the file.
  */
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& error);
 

@@ -12,6 +12,7 @@ set(classes
   vtkMeshSegFileReader
   vtkMeshSegGeodesicDistance
   vtkMeshSegMeshAlgorithm
+  vtkMeshSegMeshReader
   vtkMeshSegOFFReader
   vtkMeshSegPLYReader
   vtkMeshSegPointGuidedSegmentation

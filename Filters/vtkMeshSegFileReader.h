@@ -54,15 +54,18 @@ public:
   const std::string& GetInputString() const { return this->InputString; }
   ///@}
 
+  /**
+   * Whether the piece `outInfo` asks for is the one that reads the file
+   * (piece 0, or no piece asked for). vtkMeshSegMeshReader uses it too.
+   */
+  static bool IsReadingPiece(vtkInformation* outInfo);
+
 protected:
   vtkMeshSegFileReader();
   ~vtkMeshSegFileReader() override;
 
   /// Declares that any piece can be asked for (piece 0 reads the file).
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  /// Whether the piece `outInfo` asks for is the one that reads (piece 0).
-  static bool IsReadingPiece(vtkInformation* outInfo);
 
   /**
    * Opens FileName (binary mode), or reports why it cannot (error codes

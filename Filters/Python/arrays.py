@@ -13,8 +13,7 @@ from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
-from .MeshSegFilters import (vtkMeshSegOFFReader, vtkMeshSegPLYReader, vtkMeshSegPointGuidedSegmentation,
-                             vtkMeshSegValidateMesh)
+from .MeshSegFilters import vtkMeshSegMeshReader, vtkMeshSegPointGuidedSegmentation
 
 class Segmentation(collections.namedtuple("Segmentation", ["labels", "seeds", "stats"])):
     """The result of meshseg.segment.
@@ -117,11 +116,15 @@ class _Errors:
 
     _seen.CallDataType = "string0"
 
+    def first(self):
+        """The first message, without VTK's "ERROR: In FILE, line N ...: " prefix."""
+        message = self.messages[0]
+        at = message.find("): ")
+        return (message[at + 3:] if at >= 0 else message).strip()
+
     def raise_if_any(self, what):
         if self.messages:
-            message = self.messages[0]
-            at = message.find("): ")
-            raise RuntimeError("%s: %s" % (what, (message[at + 3:] if at >= 0 else message).strip()))
+            raise RuntimeError("%s: %s" % (what, self.first()))
 
 
 def segment(points, faces, **options):
@@ -186,35 +189,28 @@ def _run(segmentation, mesh):
 
 
 def read_polydata(path):
-    """Reads a mesh (.off .ply .obj .stl .vtp .vtk) into a vtkPolyData, the
-    reader chosen by extension as the tool does (vtkMeshSegOFFReader for
-    .off, vtkMeshSegPLYReader for .ply, VTK's readers for the others), then
-    checked by vtkMeshSegValidateMesh (finite points, cells of the right
-    sizes with point ids in range): a bad file raises RuntimeError."""
-    from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
-    from vtkmodules.vtkIOLegacy import vtkPolyDataReader
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-
-    readers = {".off": vtkMeshSegOFFReader, ".ply": vtkMeshSegPLYReader, ".obj": vtkOBJReader, ".stl": vtkSTLReader,
-               ".vtp": vtkXMLPolyDataReader, ".vtk": vtkPolyDataReader}
-    ext = os.path.splitext(path)[1].lower()
-    if ext not in readers:
-        raise ValueError("unknown mesh format %r of %r (known: %s)" % (ext, path, " ".join(sorted(readers))))
-    if not os.path.isfile(path):
-        raise FileNotFoundError(path)
-    reader = readers[ext]()
+    """Reads a mesh (.off .ply .obj .stl .vtp .vtk) into a vtkPolyData with
+    vtkMeshSegMeshReader, the tool's read path: the reader chosen by
+    extension (vtkMeshSegOFFReader for .off, vtkMeshSegPLYReader for .ply,
+    VTK's readers for the others), then checked by vtkMeshSegValidateMesh
+    (finite points, cells of the right sizes with point ids in range).
+    A missing file raises FileNotFoundError, an unknown extension
+    ValueError, a bad file RuntimeError with the reader's message."""
+    path = os.fspath(path)
+    reader = vtkMeshSegMeshReader()
     reader.SetFileName(path)
     errors = _Errors(reader)
     # The whole mesh, as one piece: under pvbatch --mpi an Update() would ask
-    # for this rank's piece (the MeshSeg reader reads on rank 0 only).
+    # for this rank's piece (the reader reads on piece 0 only).
     reader.UpdatePiece(0, 1, 0)
-    errors.raise_if_any("cannot read %r" % path)
-    validate = vtkMeshSegValidateMesh()
-    validate.SetInputConnection(reader.GetOutputPort())
-    errors = _Errors(validate)
-    validate.UpdatePiece(0, 1, 0)
-    errors.raise_if_any("cannot read %r" % path)
-    mesh = validate.GetOutput()
+    if errors.messages:
+        code = reader.GetErrorCodeName()
+        if code == "CannotOpenFileError":
+            raise FileNotFoundError(path)
+        if code == "UnrecognizedFileTypeError":
+            raise ValueError(errors.first())
+        raise RuntimeError(errors.first())
+    mesh = reader.GetOutput()
     if mesh is None or mesh.GetNumberOfPoints() == 0:
         raise RuntimeError("cannot read %r: no points" % path)
     return mesh

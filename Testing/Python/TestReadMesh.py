@@ -1,6 +1,7 @@
-"""meshseg.read_mesh and read_polydata: PLY through vtkMeshSegPLYReader
-(faces, strips, properties), and every format checked by
-vtkMeshSegValidateMesh: a bad file raises RuntimeError naming the problem."""
+"""meshseg.read_mesh and read_polydata (vtkMeshSegMeshReader): PLY through
+vtkMeshSegPLYReader (faces, strips, properties), and every format checked by
+vtkMeshSegValidateMesh: a bad file raises RuntimeError naming the problem, a
+missing one FileNotFoundError, an unknown extension ValueError."""
 import os
 import struct
 import tempfile
@@ -65,6 +66,32 @@ stl = write("nan.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nv
             "endloop\nendfacet\nendsolid x\n")
 ok, message = raises(stl, "point 1: coordinate y is nan, not a finite number")
 check(ok, "an STL file with a NaN coordinate raises: " + message)
+
+check(hasattr(meshseg, "vtkMeshSegMeshReader"), "the package exposes vtkMeshSegMeshReader")
+p, f = meshseg.read_mesh(write("UPPER.OFF", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"))
+check(f.tolist() == [[0, 1, 2]], "an upper-case extension reads")
+
+
+def raised(path):
+    """The exception read_mesh raises on `path` (None if it reads)."""
+    try:
+        meshseg.read_mesh(path)
+    except Exception as e:
+        return e
+    return None
+
+
+e = raised(os.path.join(tmp, "missing.off"))
+check(isinstance(e, FileNotFoundError), "a missing file raises FileNotFoundError: %r" % e)
+e = raised(write("mesh.xyz", "OFF\n"))
+check(isinstance(e, ValueError) and "unknown mesh format '.xyz'" in str(e), "an unknown extension raises ValueError: %r" % e)
+e = raised(write("image.vtk", "# vtk DataFile Version 3.0\nimage\nASCII\nDATASET STRUCTURED_POINTS\n"
+                 "DIMENSIONS 2 1 1\nSPACING 1 1 1\nORIGIN 0 0 0\n"))
+check(isinstance(e, RuntimeError) and "not polydata" in str(e), "a legacy file of no polydata raises: %r" % e)
+e = raised(write("cloud.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                 "property float z\nend_header\n0 0 0\n"))
+check(isinstance(e, RuntimeError) and "has no faces: its elements are vertex (1)" in str(e),
+      "a PLY file without faces raises, naming its elements: %r" % e)
 
 if failures:
     raise SystemExit("%d check(s) failed" % len(failures))

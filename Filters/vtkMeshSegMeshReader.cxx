@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMeshSegMeshReader.h"
+
+#include "vtkMeshSegFileReader.h"
+#include "vtkMeshSegOFFReader.h"
+#include "vtkMeshSegPLYReader.h"
+#include "vtkMeshSegValidateMesh.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkErrorCode.h"
+#include "vtkExecutive.h"
+#include "vtkGenericDataObjectReader.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkSTLReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+vtkStandardNewMacro(vtkMeshSegMeshReader);
+
+namespace
+{
+/// The first error an algorithm or its executive reports while this lives,
+/// without VTK's "ERROR: In FILE, line N\nvtkClass (0x...): " prefix. While
+/// observed, the errors are not printed.
+class FirstError
+{
+public:
+  explicit FirstError(vtkAlgorithm* algorithm)
+    : Algorithm(algorithm)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback(&FirstError::OnError);
+    this->Tags[0] = algorithm->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    this->Tags[1] = algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  }
+  ~FirstError()
+  {
+    this->Algorithm->RemoveObserver(this->Tags[0]);
+    this->Algorithm->GetExecutive()->RemoveObserver(this->Tags[1]);
+  }
+  FirstError(const FirstError&) = delete;
+  FirstError& operator=(const FirstError&) = delete;
+
+  bool Seen = false;
+  std::string Message;
+
+private:
+  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<FirstError*>(clientData);
+    if (self->Seen)
+    {
+      return;
+    }
+    self->Seen = true;
+    self->Message = callData ? static_cast<const char*>(callData) : "unknown error";
+    const auto colon = self->Message.find("): ");
+    if (colon != std::string::npos)
+    {
+      self->Message.erase(0, colon + 3);
+    }
+    while (!self->Message.empty() && (self->Message.back() == '\n' || self->Message.back() == ' '))
+    {
+      self->Message.pop_back();
+    }
+  }
+
+  vtkAlgorithm* Algorithm;
+  vtkNew<vtkCallbackCommand> Callback;
+  unsigned long Tags[2] = { 0, 0 };
+};
+
+/// Updates `algorithm` for the whole data (piece 0 of 1, also under MPI):
+/// its first error, or an empty string.
+std::string RunWhole(vtkAlgorithm* algorithm)
+{
+  FirstError error(algorithm);
+  algorithm->UpdatePiece(0, 1, 0);
+  return error.Seen ? error.Message : std::string();
+}
+
+/// The lower-case extension of `path` without the dot, or an empty string.
+std::string Extension(const std::string& path)
+{
+  const auto slash = path.find_last_of("/\\");
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return std::string();
+  }
+  std::string ext = path.substr(dot + 1);
+  std::transform(
+    ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+template <class Reader>
+vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
+/// The reader of extension `ext` (lower case) on `path`, or nullptr.
+vtkSmartPointer<vtkAlgorithm> ReaderFor(const std::string& ext, const std::string& path)
+{
+  if (ext == "off")
+  {
+    return NewReader<vtkMeshSegOFFReader>(path);
+  }
+  if (ext == "ply")
+  {
+    return NewReader<vtkMeshSegPLYReader>(path);
+  }
+  if (ext == "obj")
+  {
+    return NewReader<vtkOBJReader>(path);
+  }
+  if (ext == "stl")
+  {
+    return NewReader<vtkSTLReader>(path);
+  }
+  if (ext == "vtp")
+  {
+    return NewReader<vtkXMLPolyDataReader>(path);
+  }
+  if (ext == "vtk")
+  {
+    return NewReader<vtkGenericDataObjectReader>(path);
+  }
+  return nullptr;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkMeshSegMeshReader::vtkMeshSegMeshReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+vtkMeshSegMeshReader::~vtkMeshSegMeshReader()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMeshSegMeshReader::GetKnownExtensions()
+{
+  return ".off .ply .obj .stl .vtp .vtk";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMeshSegMeshReader::GetErrorCodeName()
+{
+  return vtkErrorCode::GetStringFromErrorCode(this->GetErrorCode());
+}
+
+//------------------------------------------------------------------------------
+int vtkMeshSegMeshReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMeshSegMeshReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  output->Initialize();
+  this->SetErrorCode(vtkErrorCode::NoError);
+  if (!vtkMeshSegFileReader::IsReadingPiece(outInfo))
+  {
+    return 1;
+  }
+  auto refuse = [this](unsigned long code, const std::string& message) {
+    vtkErrorMacro(<< message);
+    this->SetErrorCode(code);
+    return 0;
+  };
+  if (!this->FileName || !*this->FileName)
+  {
+    return refuse(vtkErrorCode::NoFileNameError, "No FileName was set.");
+  }
+  // The extension first: a name of another format is refused as such, also
+  // when there is no such file.
+  const std::string path = this->FileName;
+  const std::string ext = Extension(path);
+  vtkSmartPointer<vtkAlgorithm> reader = ReaderFor(ext, path);
+  if (!reader)
+  {
+    return refuse(vtkErrorCode::UnrecognizedFileTypeError,
+      "unknown mesh format '." + ext + "' of '" + path + "' (known: " + GetKnownExtensions() + ")");
+  }
+  std::error_code ec;
+  if (!std::ifstream(path) || std::filesystem::is_directory(path, ec))
+  {
+    return refuse(vtkErrorCode::CannotOpenFileError, "cannot open '" + path + "'");
+  }
+  if (auto* legacy = vtkGenericDataObjectReader::SafeDownCast(reader))
+  {
+    FirstError error(legacy);
+    const bool polyData = legacy->IsFilePolyData() != 0;
+    if (error.Seen)
+    {
+      return refuse(vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + error.Message);
+    }
+    if (!polyData)
+    {
+      return refuse(vtkErrorCode::FileFormatError,
+        "'" + path + "' is a legacy VTK file but not polydata; extract its surface first");
+    }
+  }
+
+  vtkNew<vtkMeshSegValidateMesh> validate;
+  validate->SetInputConnection(reader->GetOutputPort());
+  std::string problem = RunWhole(reader);
+  if (problem.empty())
+  {
+    problem = RunWhole(validate);
+  }
+  if (!problem.empty())
+  {
+    return refuse(vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + problem);
+  }
+  vtkPolyData* mesh = validate->GetOutput();
+  auto* ply = vtkMeshSegPLYReader::SafeDownCast(reader);
+  if (ply && mesh->GetNumberOfPolys() == 0 && mesh->GetNumberOfPoints() > 0)
+  {
+    return refuse(vtkErrorCode::FileFormatError,
+      "'" + path + "' has no faces: its elements are " + ply->GetElementSummary() +
+        "; faces are read from an element 'face' or 'tristrips'");
+  }
+  output->ShallowCopy(mesh);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMeshSegMeshReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}

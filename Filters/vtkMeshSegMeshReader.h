@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMeshSegMeshReader
+ * @brief   Read a mesh file of any format MeshSeg reads, the reader chosen by
+ *          the file's extension, and check it before any filter sees it.
+ *
+ * The extension of FileName (any case) chooses the reader: `.off`
+ * vtkMeshSegOFFReader, `.ply` vtkMeshSegPLYReader, `.obj` vtkOBJReader,
+ * `.stl` vtkSTLReader, `.vtp` vtkXMLPolyDataReader, `.vtk`
+ * vtkGenericDataObjectReader (legacy files holding polydata only). What the
+ * reader returns then goes through vtkMeshSegValidateMesh (finite points,
+ * cells of the right sizes, point ids in range, a tuple per point or cell in
+ * every array). This is the read path of the meshseg tool and of
+ * meshseg.read_polydata / read_mesh.
+ *
+ * A file that cannot be read gives one error (vtkErrorMacro) and an empty
+ * output, with an error code:
+ * - UnrecognizedFileTypeError: "unknown mesh format '.EXT' of 'NAME' (known:
+ *   .off .ply .obj .stl .vtp .vtk)", whether the file exists or not;
+ * - CannotOpenFileError: "cannot open 'NAME'" (missing, unreadable, or a
+ *   folder);
+ * - FileFormatError: "cannot read 'NAME': " followed by the first error of
+ *   the reader or of the validation ("Malformed PLY file 'NAME': face 17:
+ *   vertex index 40012 is outside 0..35946"); "'NAME' is a legacy VTK file
+ *   but not polydata; extract its surface first"; for a PLY file with
+ *   points but neither a `face` nor a `tristrips` element, "'NAME' has no
+ *   faces: its elements are ...".
+ *
+ * Under MPI the file is read once, by piece 0; the other pieces are empty.
+ *
+ * @sa vtkMeshSegOFFReader vtkMeshSegPLYReader vtkMeshSegValidateMesh
+ */
+#ifndef vtkMeshSegMeshReader_h
+#define vtkMeshSegMeshReader_h
+
+#include "MeshSegFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class MESHSEGFILTERS_EXPORT vtkMeshSegMeshReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMeshSegMeshReader* New();
+  vtkTypeMacro(vtkMeshSegMeshReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Name of the file to read; its extension chooses the reader. Default:
+   * empty.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /**
+   * The name of the error code of the last read as vtkErrorCode spells it
+   * ("NoError", "CannotOpenFileError", "UnrecognizedFileTypeError",
+   * "FileFormatError", "NoFileNameError"): for Python, where vtkErrorCode is
+   * not wrapped.
+   */
+  const char* GetErrorCodeName();
+
+  /**
+   * The extensions read, with their dots, in the order of the messages:
+   * ".off .ply .obj .stl .vtp .vtk".
+   */
+  static const char* GetKnownExtensions();
+
+protected:
+  vtkMeshSegMeshReader();
+  ~vtkMeshSegMeshReader() override;
+
+  /// Declares that any piece can be asked for (piece 0 reads the file).
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+
+private:
+  vtkMeshSegMeshReader(const vtkMeshSegMeshReader&) = delete;
+  void operator=(const vtkMeshSegMeshReader&) = delete;
+};
+
+#endif

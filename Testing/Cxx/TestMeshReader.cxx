@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Tests vtkMeshSegMeshReader, the read path by extension: a tetrahedron in
+// each of the six formats (and an upper-case extension) reads with its 4
+// points and 4 faces through the reader of its format; bad files give one
+// error with the message and error code the header states and an empty
+// output; after an error the same reader reads a good file; under MPI piece
+// 0 reads the file and the other pieces are empty.
+#include "vtkMeshSegMeshReader.h"
+
+#include "MeshSegTestCheck.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkErrorCode.h"
+#include "vtkExecutive.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace
+{
+const char* const OFF = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+const char* const PLY = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                        "property float z\nproperty float quality\nelement face 4\n"
+                        "property list uchar int vertex_indices\nend_header\n"
+                        "0 0 0 5\n1 0 0 6\n0 1 0 7\n0 0 1 8\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+const char* const OBJ = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+const char* const STL = "solid t\n"
+                        "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
+                        "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\n"
+                        "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
+                        "facet normal 1 1 1\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
+                        "endsolid t\n";
+const char* const VTP = "<?xml version=\"1.0\"?>\n"
+                        "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
+                        "<Piece NumberOfPoints=\"4\" NumberOfPolys=\"4\">\n<Points>\n"
+                        "<DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">"
+                        "0 0 0 1 0 0 0 1 0 0 0 1</DataArray>\n</Points>\n<Polys>\n"
+                        "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">"
+                        "0 2 1 0 1 3 0 3 2 1 2 3</DataArray>\n"
+                        "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3 6 9 12</DataArray>\n"
+                        "</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+const std::string Legacy = "# vtk DataFile Version 3.0\ntetrahedron\nASCII\nDATASET POLYDATA\n"
+                           "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 4 16\n";
+const std::string LegacyFaces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+
+std::string Folder()
+{
+  const char* temp = std::getenv("MESHSEG_TEMP_DIR");
+  const std::string folder = std::string(temp ? temp : ".") + "/TestMeshReader";
+  std::filesystem::create_directories(folder);
+  return folder;
+}
+
+std::string Write(const std::string& name, const std::string& text)
+{
+  const std::string path = Folder() + "/" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+/// Errors of a reader and its executive: how many, and the first message.
+struct Errors
+{
+  int Count = 0;
+  std::string First;
+  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<Errors*>(clientData);
+    if (self->Count++ == 0 && callData)
+    {
+      self->First = static_cast<const char*>(callData);
+    }
+  }
+};
+
+/// Reads `path` (piece `piece` of `pieces`) with `reader`; the errors seen.
+Errors Read(vtkMeshSegMeshReader* reader, const std::string& path, int piece = 0, int pieces = 1)
+{
+  Errors errors;
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetClientData(&errors);
+  callback->SetCallback(&Errors::OnError);
+  const unsigned long a = reader->AddObserver(vtkCommand::ErrorEvent, callback);
+  const unsigned long e = reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, callback);
+  reader->SetFileName(path.c_str());
+  reader->UpdatePiece(piece, pieces, 0);
+  reader->RemoveObserver(a);
+  reader->GetExecutive()->RemoveObserver(e);
+  if (errors.Count > 0)
+  {
+    std::cout << "expected error seen: " << errors.First.substr(errors.First.find("): ") + 3);
+  }
+  return errors;
+}
+
+/// A good tetrahedron: 4 points, 4 triangles, no error.
+void CheckTetrahedron(const std::string& path)
+{
+  vtkNew<vtkMeshSegMeshReader> reader;
+  const Errors errors = Read(reader, path);
+  vtkPolyData* mesh = reader->GetOutput();
+  CHECK(errors.Count == 0 && reader->GetErrorCode() == vtkErrorCode::NoError, path << " reads");
+  CHECK(mesh->GetNumberOfPoints() == 4 && mesh->GetNumberOfPolys() == 4 && mesh->GetNumberOfCells() == 4,
+    path << ": 4 points and 4 faces, got " << mesh->GetNumberOfPoints() << " and " << mesh->GetNumberOfCells());
+}
+
+/// A bad file: one error whose message holds `text`, error code `code`, an
+/// empty output.
+void CheckRefused(const std::string& path, const std::string& text, unsigned long code)
+{
+  vtkNew<vtkMeshSegMeshReader> reader;
+  const Errors errors = Read(reader, path);
+  vtkPolyData* mesh = reader->GetOutput();
+  CHECK(errors.Count > 0 && errors.First.find(text) != std::string::npos,
+    path << ": the first error names '" << text << "', got: " << errors.First);
+  CHECK(reader->GetErrorCode() == code,
+    path << ": error code " << vtkErrorCode::GetStringFromErrorCode(code) << ", got "
+         << vtkErrorCode::GetStringFromErrorCode(reader->GetErrorCode()));
+  CHECK(mesh->GetNumberOfPoints() == 0 && mesh->GetNumberOfCells() == 0, path << ": empty output");
+}
+} // namespace
+
+int TestMeshReader(int, char*[])
+{
+  // Every format, each by the reader of its extension.
+  CheckTetrahedron(Write("tetra.off", OFF));
+  CheckTetrahedron(Write("tetra.ply", PLY));
+  CheckTetrahedron(Write("tetra.obj", OBJ));
+  CheckTetrahedron(Write("tetra.stl", STL));
+  CheckTetrahedron(Write("tetra.vtp", VTP));
+  CheckTetrahedron(Write("tetra.vtk", Legacy + LegacyFaces));
+  CheckTetrahedron(Write("TETRA-UPPER.OFF", OFF));
+  {
+    // .off by vtkMeshSegOFFReader (double points), .ply by
+    // vtkMeshSegPLYReader (an extra property kept as a point array).
+    vtkNew<vtkMeshSegMeshReader> reader;
+    Read(reader, Folder() + "/tetra.off");
+    CHECK(reader->GetOutput()->GetPoints()->GetDataType() == VTK_DOUBLE, ".off: double points");
+    Read(reader, Folder() + "/tetra.ply");
+    vtkDataArray* quality = reader->GetOutput()->GetPointData()->GetArray("quality");
+    CHECK(quality && quality->GetNumberOfTuples() == 4 && quality->GetTuple1(3) == 8.0,
+      ".ply: the vertex property 'quality' is a point array");
+  }
+
+  // Bad files and names.
+  const std::string folder = Folder();
+  CheckRefused(folder + "/missing.off", "cannot open '" + folder + "/missing.off'",
+    vtkErrorCode::CannotOpenFileError);
+  std::filesystem::create_directories(folder + "/folder.off");
+  CheckRefused(folder + "/folder.off", "cannot open", vtkErrorCode::CannotOpenFileError);
+  CheckRefused(Write("mesh.xyz", OFF), "unknown mesh format '.xyz' of '" + folder + "/mesh.xyz' (known: .off .ply .obj .stl .vtp .vtk)",
+    vtkErrorCode::UnrecognizedFileTypeError);
+  CheckRefused(Write("no-extension", OFF), "unknown mesh format '.'", vtkErrorCode::UnrecognizedFileTypeError);
+  CheckRefused(folder + "/missing.xyz", "unknown mesh format '.xyz'", vtkErrorCode::UnrecognizedFileTypeError);
+  CheckRefused(Write("index.vtk", Legacy + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 7\n"),
+    "cannot read '" + folder + "/index.vtk': Invalid mesh: polygon 3: point id 7 is outside 0..3",
+    vtkErrorCode::FileFormatError);
+  CheckRefused(Write("image.vtk",
+                 "# vtk DataFile Version 3.0\nimage\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 1 1\n"
+                 "SPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 2\nSCALARS s float 1\nLOOKUP_TABLE default\n0 1\n"),
+    "is a legacy VTK file but not polydata", vtkErrorCode::FileFormatError);
+  CheckRefused(Write("cloud.ply",
+                 "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+                 "element range_grid 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 1 1\n0\n"),
+    "has no faces: its elements are vertex (2), range_grid (1)", vtkErrorCode::FileFormatError);
+  std::string badIndex = PLY;
+  badIndex.replace(badIndex.rfind("3 1 2 3"), 7, "3 1 2 9");
+  CheckRefused(Write("index.ply", badIndex), "Malformed PLY file", vtkErrorCode::FileFormatError);
+  CheckRefused(Write("cut.off", std::string(OFF).substr(0, 40)), "Malformed OFF file",
+    vtkErrorCode::FileFormatError);
+  std::string nan = STL;
+  nan.replace(nan.find("vertex 1 0 0"), 12, "vertex 1 nan 0");
+  CheckRefused(Write("nan.stl", nan), "coordinate y is nan, not a finite number", vtkErrorCode::FileFormatError);
+  {
+    vtkNew<vtkMeshSegMeshReader> reader;
+    const Errors errors = Read(reader, "");
+    CHECK(errors.Count > 0 && reader->GetErrorCode() == vtkErrorCode::NoFileNameError, "no file name: an error");
+  }
+
+  // The same reader: an error, then a good file, then pieces.
+  vtkNew<vtkMeshSegMeshReader> reader;
+  Read(reader, folder + "/index.vtk");
+  const Errors again = Read(reader, folder + "/tetra.vtk");
+  CHECK(again.Count == 0 && reader->GetErrorCode() == vtkErrorCode::NoError &&
+      reader->GetOutput()->GetNumberOfCells() == 4,
+    "after an error the same reader reads a good file");
+  const Errors other = Read(reader, folder + "/tetra.vtk", 1, 2);
+  CHECK(other.Count == 0 && reader->GetOutput()->GetNumberOfPoints() == 0, "piece 1 of 2 is empty");
+  Read(reader, folder + "/tetra.vtk", 0, 2);
+  CHECK(reader->GetOutput()->GetNumberOfCells() == 4, "piece 0 of 2 is the whole mesh");
+
+  return MeshSegTestCheck::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
