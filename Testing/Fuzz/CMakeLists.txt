@@ -2,9 +2,10 @@
 # libFuzzer targets (MESHSEG_ENABLE_FUZZING=ON, clang) or, in the other
 # builds, the same fuzz functions linked with a small replay main, run by CTest
 # on the committed corpus and regression inputs. See README.md here.
-set(meshseg_fuzz_targets FuzzOFFReader FuzzPLYReader FuzzSegmentation)
+set(meshseg_fuzz_targets FuzzOFFReader FuzzPLYReader FuzzMeshReader FuzzSegmentation)
 set(_meshseg_fuzz_names_FuzzOFFReader OFFReader)
 set(_meshseg_fuzz_names_FuzzPLYReader PLYReader)
+set(_meshseg_fuzz_names_FuzzMeshReader MeshReader)
 set(_meshseg_fuzz_names_FuzzSegmentation Segmentation)
 
 foreach (_t IN LISTS meshseg_fuzz_targets)

@@ -9,10 +9,8 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
-#include "vtkCellData.h"
 #include "vtkErrorCode.h"
 #include "vtkMeshSegPLYReader.h"
-#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -53,15 +51,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   MESHSEG_FUZZ_CHECK(np == AnnouncedVertices(bytes), "the point count is not the announced one");
   MESHSEG_FUZZ_CHECK(mesh->GetNumberOfCells() == mesh->GetNumberOfPolys(), "a cell is not a polygon");
   MeshSegFuzz::CheckFinitePolygons(mesh);
-  for (int a = 0; a < mesh->GetPointData()->GetNumberOfArrays(); ++a)
-  {
-    MESHSEG_FUZZ_CHECK(mesh->GetPointData()->GetAbstractArray(a)->GetNumberOfTuples() == np,
-      "a point array without a tuple per point");
-  }
-  for (int a = 0; a < mesh->GetCellData()->GetNumberOfArrays(); ++a)
-  {
-    MESHSEG_FUZZ_CHECK(mesh->GetCellData()->GetAbstractArray(a)->GetNumberOfTuples() == mesh->GetNumberOfCells(),
-      "a cell array without a tuple per cell");
-  }
+  MeshSegFuzz::CheckArrayLengths(mesh);
   return 0;
 }
