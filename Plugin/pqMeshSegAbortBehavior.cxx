@@ -126,8 +126,6 @@ struct pqMeshSegAbortBehavior::Internals
   // MeshSeg algorithms between their StartEvent and EndEvent (an outer one
   // may wait for an inner one only through the pipeline: usually one).
   std::vector<vtkWeakPointer<vtkAlgorithm>> Running;
-  // Algorithms asked to abort during the current execution.
-  std::vector<vtkWeakPointer<vtkAlgorithm>> AbortRequested;
   // Sources whose last execution was aborted: Apply runs them again.
   std::vector<QPointer<pqPipelineSource>> Aborted;
   // Sources run again after an abort: their displays may need colouring.
@@ -274,7 +272,6 @@ void pqMeshSegAbortBehavior::OnStart(vtkObject* caller, unsigned long, void*)
   this->Internal->Running.emplace_back(algorithm);
   if (this->Internal->Running.size() == 1)
   {
-    this->Internal->AbortRequested.clear();
     this->Internal->SinceEvents.start();
     if (this->Internal->ProgressManager)
     {
@@ -325,9 +322,9 @@ void pqMeshSegAbortBehavior::OnEnd(vtkObject* caller, unsigned long, void*)
   }
   internal.Running.erase(it);
   auto* algorithm = vtkAlgorithm::SafeDownCast(caller);
-  if (algorithm && algorithm->GetAbortExecute() &&
-    std::find(internal.AbortRequested.begin(), internal.AbortRequested.end(), caller) !=
-      internal.AbortRequested.end())
+  // Aborted: by the button (onAbort), or by anything else that set the flag
+  // during the run (the test hook of vtkMeshSegProgress.h, a script).
+  if (algorithm && algorithm->GetAbortExecute())
   {
     this->MarkAborted(algorithm);
     // The VTK of ParaView 5.11 (9.2.20230111) no longer clears the flag when
@@ -425,7 +422,6 @@ void pqMeshSegAbortBehavior::onAbort()
     if (algorithm)
     {
       algorithm->SetAbortExecute(1);
-      this->Internal->AbortRequested.push_back(algorithm);
     }
   }
 }

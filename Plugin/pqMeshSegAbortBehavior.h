@@ -27,9 +27,11 @@
  * on the aborted (empty) output get the colouring a first Apply gives
  * (SegmentId, SeedRole) once the filter has run again.
  *
- * The VTK of ParaView 5.11 (9.2.20230111) does not clear an algorithm's
- * AbortExecute flag when it starts executing again: this behaviour clears
- * the flag it set once the aborted run has ended.
+ * A run that ends with the algorithm's AbortExecute flag set counts as
+ * aborted whoever set it (the button, or the test hook of
+ * vtkMeshSegProgress.h). The VTK of ParaView 5.11 (9.2.20230111) does not
+ * clear the flag when an algorithm starts executing again: this behaviour
+ * clears it once the aborted run has ended.
  *
  * Sources of a remote server are left alone: their algorithms run in
  * pvserver, where ParaView 5.11 gives no way to interrupt them.

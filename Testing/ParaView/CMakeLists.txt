@@ -77,10 +77,12 @@ function (meshseg_skipped_test name reason)
   set_tests_properties("${name}" PROPERTIES LABELS "paraview" SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endfunction ()
 
-# Abort from the GUI: a test plugin (AbortClicker/, never installed) clicks the
-# status bar's abort button while Point Guided Segmentation runs on a
-# Loop-subdivided animal (96k faces); TestGUIAbort.py says what is checked.
-# Needs the plugin's GUI part (Qt 5 development files, see Plugin/CMakeLists.txt).
+# Abort from the GUI (TestGUIAbort.py says what is checked): GUIAbort and
+# GUIAbortApply abort Point Guided Segmentation at a fixed progress through
+# the test hook of Filters/vtkMeshSegProgress.h (deterministic); GUIAbortClick
+# has a test plugin (AbortClicker/, never installed) click the status bar's
+# abort button while it runs on a Loop-subdivided animal (96k faces). Needs
+# the plugin's GUI part (Qt 5 development files, see Plugin/CMakeLists.txt).
 if (MESHSEG_PARAVIEW AND MESHSEG_PARAVIEW_GUI)
   # Built by its own folder, excluded from `all` and so from the install
   # (cmake --install skips such folders); a target of `all` builds it.
@@ -90,12 +92,15 @@ if (MESHSEG_PARAVIEW AND MESHSEG_PARAVIEW_GUI)
   set(_meshseg_clicker
     "${CMAKE_BINARY_DIR}/lib/paraview-test-plugins/MeshSegTestAbortClicker/MeshSegTestAbortClicker.so")
   # GUIAbort: paraview.simple in the GUI; GUIAbortApply: the clicks replayed
-  # by ParaView's test player, Apply again after the abort.
-  foreach (_mode IN ITEMS script apply)
+  # by ParaView's test player, Apply again after the abort; GUIAbortClick:
+  # paraview.simple, the abort button clicked.
+  foreach (_mode IN ITEMS script apply click)
     if (_mode STREQUAL "script")
       set(_name MeshSegParaView-GUIAbort)
-    else ()
+    elseif (_mode STREQUAL "apply")
       set(_name MeshSegParaView-GUIAbortApply)
+    else ()
+      set(_name MeshSegParaView-GUIAbortClick)
     endif ()
     add_test(NAME ${_name}
       COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGUIAbort.py" ${_mode}
@@ -107,7 +112,7 @@ if (MESHSEG_PARAVIEW AND MESHSEG_PARAVIEW_GUI)
       TIMEOUT 300)
   endforeach ()
 elseif (MESHSEG_PARAVIEW)
-  foreach (_name IN ITEMS MeshSegParaView-GUIAbort MeshSegParaView-GUIAbortApply)
+  foreach (_name IN ITEMS MeshSegParaView-GUIAbort MeshSegParaView-GUIAbortApply MeshSegParaView-GUIAbortClick)
     meshseg_skipped_test(${_name}
       "the plugin was built without its GUI part (see the CMake message MeshSeg: ... GUI part; Debian: bash Scripts/setup-debian.sh)")
   endforeach ()

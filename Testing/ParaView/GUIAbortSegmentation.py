@@ -1,7 +1,9 @@
 """Runs inside the ParaView GUI (paraview --script=this --exit; see
-TestGUIAbort.py): segments a Loop-subdivided Data/animal.off while the test
-plugin MeshSegTestAbortClicker presses the abort button, then applies again
-after a parameter change, and writes what happened to a JSON report."""
+TestGUIAbort.py): segments Data/animal.off (Loop-subdivided
+MESHSEG_SUBDIVISIONS times, none for 0) while it is aborted (by the test
+plugin MeshSegTestAbortClicker pressing the abort button, or by the test hook
+MESHSEG_TEST_ABORT_AT), then applies again after a parameter change, and
+writes what happened to a JSON report."""
 import json
 import os
 import time
@@ -14,17 +16,26 @@ try:
     LoadPlugin(os.environ["MESHSEG_PLUGIN"], remote=False, ns=globals())
     LoadPlugin(os.environ["MESHSEG_CLICKER_PLUGIN"], remote=False)
     report["stage"] = "plugins loaded"
-    animal = OpenDataFile(os.path.join(os.environ["MESHSEG_DATA_DIR"], "animal.off"))  # noqa: F405
-    mesh = LoopSubdivision(Input=animal, NumberofSubdivisions=int(os.environ["MESHSEG_SUBDIVISIONS"]))  # noqa: F405
+    mesh = OpenDataFile(os.path.join(os.environ["MESHSEG_DATA_DIR"], "animal.off"))  # noqa: F405
+    subdivisions = int(os.environ["MESHSEG_SUBDIVISIONS"])
+    if subdivisions > 0:
+        mesh = LoopSubdivision(Input=mesh, NumberofSubdivisions=subdivisions)  # noqa: F405
     UpdatePipeline(proxy=mesh)  # noqa: F405
     report["faces"] = mesh.GetDataInformation().GetNumberOfCells()
     segments = PointGuidedSegmentation(Input=mesh)  # noqa: F405
+    algorithm = segments.GetClientSideObject()
+    progress = []
+    tag = algorithm.AddObserver("ProgressEvent", lambda caller, event: progress.append(caller.GetProgress()))
 
-    # First run: the clicker presses the abort button at its percentage.
+    # First run: aborted (the button, or the hook).
     start = time.time()
     UpdatePipeline(proxy=segments)  # noqa: F405
     report["aborted_seconds"] = time.time() - start
     report["aborted_cells"] = segments.GetDataInformation().GetNumberOfCells()
+    # The filter's progress values, and whether the GUI cleared the flag.
+    algorithm.RemoveObserver(tag)
+    report["aborted_progress"] = progress
+    report["abort_flag_after"] = algorithm.GetAbortExecute()
     report["stage"] = "aborted"
 
     # The user changes a parameter and applies again: a whole run.

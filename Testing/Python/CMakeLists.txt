@@ -21,6 +21,12 @@ foreach (_t IN ITEMS TestPythonImport TestSegmentationMetrics TestDocumentedDefa
   endif ()
 endforeach ()
 
+# The abort test hook of vtkMeshSegProgress.h (set in the environment).
+add_test(NAME MeshSegPython-TestAbortHook
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestAbortHook.py")
+set_tests_properties(MeshSegPython-TestAbortHook PROPERTIES LABELS "python" ENVIRONMENT
+  "${_meshseg_py_env};MESHSEG_TEST_ABORT_AT=0.3;MESHSEG_TEST_ABORT_CLASS=vtkMeshSegPointGuidedSegmentation")
+
 # meshseg.segment (numpy) against the tool, from both interpreters.
 add_test(NAME MeshSegPython-TestNumpySegment
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestNumpySegment.py" "$<TARGET_FILE:meshseg>")

@@ -25,10 +25,10 @@ pqMeshSegTestAbortClicker::~pqMeshSegTestAbortClicker() = default;
 void pqMeshSegTestAbortClicker::startup()
 {
   bool ok = false;
-  const int at = qEnvironmentVariableIntValue("MESHSEG_TEST_ABORT_AT", &ok);
-  this->AbortAt = ok ? at : -1;
-  this->Text = qEnvironmentVariable("MESHSEG_TEST_ABORT_TEXT", "MeshSeg");
-  this->LogFile = qEnvironmentVariable("MESHSEG_TEST_ABORT_LOG");
+  const int at = qEnvironmentVariableIntValue("MESHSEG_TEST_CLICK_AT", &ok);
+  this->ClickAt = ok ? at : -1;
+  this->Text = qEnvironmentVariable("MESHSEG_TEST_CLICK_TEXT", "MeshSeg");
+  this->LogFile = qEnvironmentVariable("MESHSEG_TEST_CLICK_LOG");
   this->Clock.start();
   pqProgressManager* progress = pqApplicationCore::instance()->getProgressManager();
   QObject::connect(
@@ -66,11 +66,11 @@ void pqMeshSegTestAbortClicker::onEnableAbort(bool enabled)
 //------------------------------------------------------------------------------
 void pqMeshSegTestAbortClicker::onProgress(const QString& message, int percent)
 {
-  if (this->AbortAt < 0 || percent < this->AbortAt || !message.startsWith(this->Text))
+  if (this->ClickAt < 0 || percent < this->ClickAt || !message.startsWith(this->Text))
   {
     return;
   }
-  this->AbortAt = -1; // once
+  this->ClickAt = -1; // once
   QToolButton* button = nullptr;
   for (QWidget* top : QApplication::topLevelWidgets())
   {
