@@ -118,7 +118,7 @@ endif ()
 set(_meshseg_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
   FiltersCore FiltersGeneral FiltersModeling FiltersSources FiltersExtraction
-  IOCore IOGeometry IOLegacy IOPLY IOXML IOImage ParallelCore
+  IOCore IOGeometry IOLegacy IOPLY IOXML IOXMLParser IOImage ParallelCore vtksys
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
   TestingCore TestingRendering)

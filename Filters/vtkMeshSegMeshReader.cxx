@@ -19,10 +19,14 @@
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
+#include "vtkXMLDataElement.h"
 #include "vtkXMLPolyDataReader.h"
+
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -106,6 +110,83 @@ std::string Extension(const std::string& path)
   return ext;
 }
 
+/// Why VTK 9.2's vtkSTLReader must not read `path`, or an empty string.
+/// It reads a file as binary STL unless vtksys calls it text (by its first
+/// 256 bytes), and there allocates the points of the larger of the header's
+/// triangle count and the count the file's size holds, unchecked: an 84-byte
+/// file could announce 2^31 - 1 triangles (77 GB), and a file shorter than
+/// the 84-byte header gave an arbitrary count. Such files are refused: a
+/// binary STL file must hold the 80-byte header, the count, and at least as
+/// many 50-byte triangles as the count announces.
+std::string BinarySTLProblem(const std::string& path)
+{
+  if (vtksys::SystemTools::DetectFileType(path.c_str()) == vtksys::SystemTools::FileTypeText)
+  {
+    return std::string();
+  }
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  unsigned char head[84];
+  std::ifstream in(path, std::ios::binary);
+  if (ec || !in.read(reinterpret_cast<char*>(head), sizeof(head)))
+  {
+    return "a binary STL file starts with an 80-byte header and a 4-byte triangle count, but the "
+           "file has " +
+      std::to_string(ec ? 0 : size) + " bytes";
+  }
+  const std::uint32_t count = static_cast<std::uint32_t>(head[80]) |
+    (static_cast<std::uint32_t>(head[81]) << 8) | (static_cast<std::uint32_t>(head[82]) << 16) |
+    (static_cast<std::uint32_t>(head[83]) << 24);
+  const std::uintmax_t held = (size - sizeof(head)) / 50;
+  if (count > held)
+  {
+    return "the binary STL header announces " + std::to_string(count) + " triangles, but the file's " +
+      std::to_string(size) + " bytes hold " + std::to_string(held) +
+      " (84 bytes of header and count, then 50 bytes a triangle)";
+  }
+  return std::string();
+}
+
+/// vtkXMLPolyDataReader refusing, as it reads a piece's description, a
+/// Points array of other than 3 components: VTK 9.2 reads such an array,
+/// cannot make it the points, and leaks it with its iterator.
+class XMLPolyDataReader : public vtkXMLPolyDataReader
+{
+public:
+  static XMLPolyDataReader* New();
+  vtkTypeMacro(XMLPolyDataReader, vtkXMLPolyDataReader);
+
+protected:
+  XMLPolyDataReader() = default;
+  ~XMLPolyDataReader() override = default;
+
+  int ReadPiece(vtkXMLDataElement* ePiece) override
+  {
+    if (!this->Superclass::ReadPiece(ePiece))
+    {
+      return 0;
+    }
+    vtkXMLDataElement* points = this->PointElements ? this->PointElements[this->Piece] : nullptr;
+    for (int i = 0; points && i < points->GetNumberOfNestedElements(); ++i)
+    {
+      int components = 1;
+      points->GetNestedElement(i)->GetScalarAttribute("NumberOfComponents", components);
+      if (components != 3)
+      {
+        vtkErrorMacro("piece " << this->Piece << ": the Points array has " << components
+                               << " components; points have 3");
+        return 0;
+      }
+    }
+    return 1;
+  }
+
+private:
+  XMLPolyDataReader(const XMLPolyDataReader&) = delete;
+  XMLPolyDataReader& operator=(const XMLPolyDataReader&) = delete;
+};
+vtkStandardNewMacro(XMLPolyDataReader);
+
 template <class Reader>
 vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path)
 {
@@ -135,7 +216,7 @@ vtkSmartPointer<vtkAlgorithm> ReaderFor(const std::string& ext, const std::strin
   }
   if (ext == "vtp")
   {
-    return NewReader<vtkXMLPolyDataReader>(path);
+    return NewReader<XMLPolyDataReader>(path);
   }
   if (ext == "vtk")
   {
@@ -212,6 +293,14 @@ int vtkMeshSegMeshReader::RequestData(
   if (!std::ifstream(path) || std::filesystem::is_directory(path, ec))
   {
     return refuse(vtkErrorCode::CannotOpenFileError, "cannot open '" + path + "'");
+  }
+  if (ext == "stl")
+  {
+    const std::string problem = BinarySTLProblem(path);
+    if (!problem.empty())
+    {
+      return refuse(vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + problem);
+    }
   }
   if (auto* legacy = vtkGenericDataObjectReader::SafeDownCast(reader))
   {

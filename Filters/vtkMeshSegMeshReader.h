@@ -24,7 +24,16 @@
  *   vertex index 40012 is outside 0..35946"); "'NAME' is a legacy VTK file
  *   but not polydata; extract its surface first"; for a PLY file with
  *   points but neither a `face` nor a `tristrips` element, "'NAME' has no
- *   faces: its elements are ...".
+ *   faces: its elements are ..."; for an STL file that vtkSTLReader would
+ *   read as binary (vtksys does not call it text) but that is shorter than
+ *   the 84 bytes of header and triangle count, "a binary STL file starts
+ *   with an 80-byte header and a 4-byte triangle count, but the file has N
+ *   bytes", or whose count is larger than the 50-byte triangles the file
+ *   holds (VTK 9.2 would allocate for the count unchecked), "the binary STL
+ *   header announces N triangles, but the file's S bytes hold M ..."; for
+ *   a .vtp file whose Points array has other than 3 components (which VTK
+ *   9.2 would read and leak), "piece P: the Points array has N components;
+ *   points have 3".
  *
  * Under MPI the file is read once, by piece 0; the other pieces are empty.
  *

@@ -366,6 +366,15 @@ bool ReadData(const char* data, std::size_t size, const Header& header, vtkPolyD
             " is not a count";
           return false;
         }
+        // Each value takes at least one byte: a larger count (up to infinity
+        // in ascii) cannot be read, nor converted to an integer.
+        if (value > static_cast<double>(values.Remaining()))
+        {
+          error = Where(element, record) + "the data ends inside this record (list " + property.Name +
+            " announces " + Number(value) + " values; the element has " + std::to_string(element.Count) +
+            " records)";
+          return false;
+        }
         const auto count = static_cast<long long>(value);
         if (target.Indices == Target::List::FaceIndices && count < 3)
         {

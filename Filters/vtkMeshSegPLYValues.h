@@ -45,6 +45,9 @@ public:
     return Status::Ok;
   }
 
+  /// The bytes of data not read yet; every value takes at least one.
+  std::size_t Remaining() const { return this->Size - this->Position; }
+
   /// The last token that was not a number (ascii).
   const std::string& GetBadToken() const { return this->BadToken; }
 

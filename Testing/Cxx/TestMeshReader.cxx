@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tests vtkMeshSegMeshReader, the read path by extension: a tetrahedron in
-// each of the six formats (and an upper-case extension) reads with its 4
-// points and 4 faces through the reader of its format; bad files give one
-// error with the message and error code the header states and an empty
-// output; after an error the same reader reads a good file; under MPI piece
-// 0 reads the file and the other pieces are empty.
+// each of the six formats (and an upper-case extension, and binary STL with
+// the right triangle count or 0) reads with its 4 points and 4 faces through
+// the reader of its format; bad files give one error with the message and
+// error code the header states and an empty output; after an error the same
+// reader reads a good file; under MPI piece 0 reads the file and the other
+// pieces are empty.
 #include "vtkMeshSegMeshReader.h"
 
 #include "MeshSegTestCheck.h"
@@ -18,7 +19,9 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -50,6 +53,34 @@ const char* const VTP = "<?xml version=\"1.0\"?>\n"
 const std::string Legacy = "# vtk DataFile Version 3.0\ntetrahedron\nASCII\nDATASET POLYDATA\n"
                            "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 4 16\n";
 const std::string LegacyFaces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+
+/// The tetrahedron as binary STL (little-endian floats): `count` in the
+/// header (4 is right), then the 4 triangles.
+std::string BinarySTL(std::uint32_t count)
+{
+  const float facets[4][12] = { { 0, 0, -1, 0, 0, 0, 0, 1, 0, 1, 0, 0 },
+    { 0, -1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 }, { -1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0 },
+    { 1, 1, 1, 1, 0, 0, 0, 1, 0, 0, 0, 1 } };
+  std::string bytes(80, '\x01'); // not text, so VTK reads it as binary
+  auto put = [&bytes](std::uint32_t v) {
+    for (int b = 0; b < 4; ++b)
+    {
+      bytes += static_cast<char>((v >> (8 * b)) & 0xff);
+    }
+  };
+  put(count);
+  for (const auto& facet : facets)
+  {
+    for (const float x : facet)
+    {
+      std::uint32_t v;
+      std::memcpy(&v, &x, sizeof(v));
+      put(v);
+    }
+    bytes += std::string(2, '\0');
+  }
+  return bytes;
+}
 
 std::string Folder()
 {
@@ -135,6 +166,8 @@ int TestMeshReader(int, char*[])
   CheckTetrahedron(Write("tetra.ply", PLY));
   CheckTetrahedron(Write("tetra.obj", OBJ));
   CheckTetrahedron(Write("tetra.stl", STL));
+  CheckTetrahedron(Write("tetra-binary.stl", BinarySTL(4)));
+  CheckTetrahedron(Write("tetra-binary-count0.stl", BinarySTL(0)));
   CheckTetrahedron(Write("tetra.vtp", VTP));
   CheckTetrahedron(Write("tetra.vtk", Legacy + LegacyFaces));
   CheckTetrahedron(Write("TETRA-UPPER.OFF", OFF));
@@ -179,6 +212,22 @@ int TestMeshReader(int, char*[])
   std::string nan = STL;
   nan.replace(nan.find("vertex 1 0 0"), 12, "vertex 1 nan 0");
   CheckRefused(Write("nan.stl", nan), "coordinate y is nan, not a finite number", vtkErrorCode::FileFormatError);
+  // Binary STL: VTK's reader allocates for the header's count unchecked.
+  CheckRefused(Write("count.stl", BinarySTL(0x7fffffff)),
+    "the binary STL header announces 2147483647 triangles, but the file's 284 bytes hold 4",
+    vtkErrorCode::FileFormatError);
+  CheckRefused(Write("cut.stl", BinarySTL(4).substr(0, 233)),
+    "the binary STL header announces 4 triangles, but the file's 233 bytes hold 2",
+    vtkErrorCode::FileFormatError);
+  CheckRefused(Write("short.stl", std::string(40, '\x01')),
+    "a binary STL file starts with an 80-byte header and a 4-byte triangle count, but the file has 40 bytes",
+    vtkErrorCode::FileFormatError);
+  CheckRefused(Write("empty.stl", ""), "the file has 0 bytes", vtkErrorCode::FileFormatError);
+  // A .vtp file whose points have 1 component (VTK 9.2 leaked the array).
+  std::string components = VTP;
+  components.replace(components.find(" NumberOfComponents=\"3\""), 23, "");
+  CheckRefused(Write("components.vtp", components), "piece 0: the Points array has 1 components; points have 3",
+    vtkErrorCode::FileFormatError);
   {
     vtkNew<vtkMeshSegMeshReader> reader;
     const Errors errors = Read(reader, "");

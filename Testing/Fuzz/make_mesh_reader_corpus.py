@@ -5,8 +5,9 @@ chooses the extension (its value modulo 6 indexes off ply obj stl vtp vtk, as
 FuzzMeshReader.cxx decodes it) followed by the file. The corpus holds a
 valid tetrahedron in every format (both encodings where a format has two)
 and a few broken files; the regressions are the two PLY files that crashed
-VTK's vtkPLYReader, the tool's PLY reader before vtkMeshSegPLYReader. The
-files are committed; rerun after a change:
+VTK's vtkPLYReader, the tool's PLY reader before vtkMeshSegPLYReader (the
+other files there are the target's own findings, copied in as found and
+left alone here). The files are committed; rerun after a change:
 
   python3 Testing/Fuzz/make_mesh_reader_corpus.py
 """
