@@ -11,7 +11,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(BUILD_SHARED_LIBS ON)
 include(GNUInstallDirs)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
-  CommonMisc FiltersCore FiltersGeneral IOCore)
+  CommonMisc FiltersCore FiltersGeneral IOCore IOGeometry IOLegacy IOXML IOXMLParser ParallelCore vtksys)
 get_filename_component(_meshseg_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 vtk_module_scan(
   MODULE_FILES      "${_meshseg_root}/vtk.module"
