@@ -145,15 +145,7 @@ vtkSmartPointer<vtkPolyData> RunPointFilter(vtkPolyDataAlgorithm* filter, vtkPol
 
 std::string Extension(const std::string& path)
 {
-  const auto slash = path.find_last_of("/\\");
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-  {
-    return std::string();
-  }
-  std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
+  return vtkMeshSegMeshReader::GetFileExtension(path);
 }
 
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& error)

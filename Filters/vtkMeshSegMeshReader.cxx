@@ -95,20 +95,6 @@ std::string RunWhole(vtkAlgorithm* algorithm)
   return error.Seen ? error.Message : std::string();
 }
 
-/// The lower-case extension of `path` without the dot, or an empty string.
-std::string Extension(const std::string& path)
-{
-  const auto slash = path.find_last_of("/\\");
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-  {
-    return std::string();
-  }
-  std::string ext = path.substr(dot + 1);
-  std::transform(
-    ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 /// Why VTK 9.2's vtkSTLReader must not read `path`, or an empty string.
 /// It reads a file as binary STL unless vtksys calls it text (by its first
@@ -239,6 +225,21 @@ vtkMeshSegMeshReader::~vtkMeshSegMeshReader()
 }
 
 //------------------------------------------------------------------------------
+std::string vtkMeshSegMeshReader::GetFileExtension(const std::string& path)
+{
+  const auto slash = path.find_last_of("/\\");
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return std::string();
+  }
+  std::string ext = path.substr(dot + 1);
+  std::transform(
+    ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+//------------------------------------------------------------------------------
 const char* vtkMeshSegMeshReader::GetKnownExtensions()
 {
   return ".off .ply .obj .stl .vtp .vtk";
@@ -282,7 +283,7 @@ int vtkMeshSegMeshReader::RequestData(
   // The extension first: a name of another format is refused as such, also
   // when there is no such file.
   const std::string path = this->FileName;
-  const std::string ext = Extension(path);
+  const std::string ext = GetFileExtension(path);
   vtkSmartPointer<vtkAlgorithm> reader = ReaderFor(ext, path);
   if (!reader)
   {

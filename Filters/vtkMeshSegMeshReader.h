@@ -45,6 +45,8 @@
 #include "MeshSegFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <string> // for GetFileExtension
+
 class MESHSEGFILTERS_EXPORT vtkMeshSegMeshReader : public vtkPolyDataAlgorithm
 {
 public:
@@ -74,6 +76,12 @@ public:
    * ".off .ply .obj .stl .vtp .vtk".
    */
   static const char* GetKnownExtensions();
+
+  /**
+   * The lower-case extension of `path` without its dot ("off", "vtp"), or
+   * an empty string: what chooses the format here, and the tool's writer.
+   */
+  static std::string GetFileExtension(const std::string& path);
 
 protected:
   vtkMeshSegMeshReader();
