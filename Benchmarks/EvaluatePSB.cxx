@@ -15,6 +15,7 @@
 //   path=sp|cw  length=printed|scaled  convexity=mean|si|dihedral
 //   w1c= w2c= (convex weights) w1v= w2v= (concave weights) w3=
 //   minarea= merge= neck= crease= bendr= (MergeBendRadius) hollow= (MergeHollowConvexity)
+//   convexw= (MergeConvexWeight)
 //   rings=N (BoundaryRefinementRings)
 //   samples=N  the paper's seeds and the first N sample seeds of the
 //              pipeline's (paper: 0; a prefix of the farthest-point order,
@@ -129,9 +130,9 @@ Config ParseConfig(const std::string& spec)
       double* fields[] = { &o.ConvexLengthWeight, &o.ConvexAngleWeight, &o.ConcaveLengthWeight,
         &o.ConcaveAngleWeight, &o.CurvatureWeight, &o.MinimumSegmentAreaFraction,
         &o.ConcaveCreaseFactor, &o.MergeNeckRatio, &o.MergeConcavityThreshold, &o.MergeBendRadius,
-        &o.MergeHollowConvexity };
+        &o.MergeHollowConvexity, &o.MergeConvexWeight };
       const char* keys[] = { "w1c", "w2c", "w1v", "w2v", "w3", "minarea", "crease", "neck", "merge", "bendr",
-        "hollow" };
+        "hollow", "convexw" };
       const auto it = std::find(std::begin(keys), std::end(keys), k);
       if (it == std::end(keys))
       {

@@ -121,6 +121,7 @@ meshseg::SegmentationOptions SegmentationOptionsOf(Filter* f)
   o.MergeConcavityThreshold = f->GetMergeConcavityThreshold();
   o.MergeNeckRatio = f->GetMergeNeckRatio();
   o.MergeBendRadius = f->GetMergeBendRadius();
+  o.MergeConvexWeight = f->GetMergeConvexWeight();
   o.MergeHollowConvexity = f->GetMergeHollowConvexity();
   o.BoundaryRefinementRings = f->GetBoundaryRefinementRings();
   o.NumberOfSegments = f->GetNumberOfSegments();
@@ -143,6 +144,7 @@ void SetSegmentationOptions(Filter* f, const meshseg::SegmentationOptions& o)
   f->SetMergeConcavityThreshold(o.MergeConcavityThreshold);
   f->SetMergeNeckRatio(o.MergeNeckRatio);
   f->SetMergeBendRadius(o.MergeBendRadius);
+  f->SetMergeConvexWeight(o.MergeConvexWeight);
   f->SetMergeHollowConvexity(o.MergeHollowConvexity);
   f->SetBoundaryRefinementRings(o.BoundaryRefinementRings);
   f->SetNumberOfSegments(o.NumberOfSegments);
@@ -166,6 +168,7 @@ void PrintSegmentationOptions(Filter* f, ostream& os, vtkIndent indent)
   os << indent << "MergeConcavityThreshold: " << f->GetMergeConcavityThreshold() << "\n";
   os << indent << "MergeNeckRatio: " << f->GetMergeNeckRatio() << "\n";
   os << indent << "MergeBendRadius: " << f->GetMergeBendRadius() << "\n";
+  os << indent << "MergeConvexWeight: " << f->GetMergeConvexWeight() << "\n";
   os << indent << "MergeHollowConvexity: " << f->GetMergeHollowConvexity() << "\n";
   os << indent << "BoundaryRefinementRings: " << f->GetBoundaryRefinementRings() << "\n";
   os << indent << "NumberOfSegments: " << f->GetNumberOfSegments() << "\n";

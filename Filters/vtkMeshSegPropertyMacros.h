@@ -157,6 +157,9 @@
 #define vtkMeshSegMergeBendRadiusProperty()                                                       \
   vtkSetClampMacro(MergeBendRadius, double, 0.0, 0.5);                                             \
   vtkGetMacro(MergeBendRadius, double)
+#define vtkMeshSegMergeConvexWeightProperty()                                                     \
+  vtkSetClampMacro(MergeConvexWeight, double, 0.0, 1.0);                                           \
+  vtkGetMacro(MergeConvexWeight, double)
 #define vtkMeshSegMergeHollowConvexityProperty()                                                  \
   vtkSetClampMacro(MergeHollowConvexity, double, 0.0, 100.0);                                      \
   vtkGetMacro(MergeHollowConvexity, double)
@@ -177,6 +180,7 @@
   vtkMeshSegMergeConcavityThresholdProperty();                                                     \
   vtkMeshSegMergeNeckRatioProperty();                                                              \
   vtkMeshSegMergeBendRadiusProperty();                                                             \
+  vtkMeshSegMergeConvexWeightProperty();                                                           \
   vtkMeshSegMergeHollowConvexityProperty();                                                        \
   vtkMeshSegBoundaryRefinementRingsProperty()
 #define vtkMeshSegSegmentationMembers()                                                           \
@@ -193,6 +197,7 @@
   double MergeConcavityThreshold = 0.0;                                                            \
   double MergeNeckRatio = 0.0;                                                                     \
   double MergeBendRadius = 0.0;                                                                    \
+  double MergeConvexWeight = 0.0;                                                                  \
   double MergeHollowConvexity = 0.0;                                                               \
   int BoundaryRefinementRings = 0
 ///@}

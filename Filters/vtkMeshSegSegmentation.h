@@ -23,7 +23,8 @@
  * ConvexityTest. Beyond the paper, each switchable (0 turns it off):
  * ConcaveCreaseFactor, a merge hierarchy of the fine segments
  * (MergeConcavityThreshold with its neck guard MergeNeckRatio, the bend's
- * reach MergeBendRadius and the hollow segments MergeHollowConvexity), an
+ * reach MergeBendRadius, the convex offset MergeConvexWeight and the
+ * hollow segments MergeHollowConvexity), an
  * exact count (NumberOfSegments) and the boundary refinement
  * (BoundaryRefinementRings).
  *
@@ -153,9 +154,20 @@ public:
 
   ///@{
   /**
+   * How much of a boundary's convex bend offsets its concave bend in that
+   * merge's score, less where the boundary is a crease (0: the concave
+   * bend alone; up to 1). Default 0.
+   * Meaning: meshseg::SegmentationOptions::MergeConvexWeight.
+   */
+  vtkMeshSegMergeConvexWeightProperty();
+  ///@}
+
+  ///@{
+  /**
    * At the automatic cut of that merge, a segment that curves outward less
-   * than this times the square root of its area (its convex bend: length
-   * times dihedral angle over its convex inner edges) is hollow, no part (a
+   * than this times the square root of its area (its net convex bend:
+   * length times dihedral angle over its inner edges, concave ones
+   * negative) is hollow, no part (a
    * cup's floor, a pocket's bottom), and joins its least concave neighbour
    * first (0: off; up to 100). Default 1.5. Meaning:
    * meshseg::SegmentationOptions::MergeHollowConvexity.

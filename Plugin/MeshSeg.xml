@@ -535,10 +535,15 @@
         <DoubleRangeDomain name="range" min="0" max="0.5" />
         <Documentation>Beyond the paper: how far from a boundary its bend is measured for that merge, as a fraction of sqrt(component area), so that a crease bends alike on a coarse and a fine mesh (0: the faces around each boundary edge).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MergeConvexWeight" label="Merge Convex Weight" command="SetMergeConvexWeight"
+                            number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Beyond the paper: how much of a boundary's convex bend offsets its concave bend in that merge's score, so that a cut concave on one side and convex on the other (across a curved handle, a bump) merges (0: the concave bend alone).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeHollowConvexity" label="Merge Hollow Convexity" command="SetMergeHollowConvexity"
                             number_of_elements="1" default_values="1.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100" />
-        <Documentation>Beyond the paper: at the automatic cut, a segment that curves outward less than this times sqrt(its area) is hollow, no part (a cup's floor, a pocket's bottom), and joins its least concave neighbour first (0: off).</Documentation>
+        <Documentation>Beyond the paper: at the automatic cut, a segment whose net convex bend (convex minus concave, over its inner edges) is less than this times sqrt(its area) is hollow, no part (a cup's floor, a pocket's bottom), and joins its least concave neighbour first (0: off).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryRefinementRings" label="Boundary Refinement Rings" command="SetBoundaryRefinementRings"
                          number_of_elements="1" default_values="4" panel_visibility="advanced">
@@ -566,6 +571,7 @@
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
         <Property name="MergeBendRadius" />
+        <Property name="MergeConvexWeight" />
         <Property name="MergeHollowConvexity" />
         <Property name="BoundaryRefinementRings" />
         <Property name="ConcaveCreaseFactor" />
@@ -791,10 +797,15 @@
         <DoubleRangeDomain name="range" min="0" max="0.5" />
         <Documentation>Beyond the paper: how far from a boundary its bend is measured for that merge, as a fraction of sqrt(component area), so that a crease bends alike on a coarse and a fine mesh (0: the faces around each boundary edge).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MergeConvexWeight" label="Merge Convex Weight" command="SetMergeConvexWeight"
+                            number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Beyond the paper: how much of a boundary's convex bend offsets its concave bend in that merge's score, so that a cut concave on one side and convex on the other (across a curved handle, a bump) merges (0: the concave bend alone).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeHollowConvexity" label="Merge Hollow Convexity" command="SetMergeHollowConvexity"
                             number_of_elements="1" default_values="1.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100" />
-        <Documentation>Beyond the paper: at the automatic cut, a segment that curves outward less than this times sqrt(its area) is hollow, no part (a cup's floor, a pocket's bottom), and joins its least concave neighbour first (0: off).</Documentation>
+        <Documentation>Beyond the paper: at the automatic cut, a segment whose net convex bend (convex minus concave, over its inner edges) is less than this times sqrt(its area) is hollow, no part (a cup's floor, a pocket's bottom), and joins its least concave neighbour first (0: off).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryRefinementRings" label="Boundary Refinement Rings" command="SetBoundaryRefinementRings"
                          number_of_elements="1" default_values="4" panel_visibility="advanced">
@@ -847,6 +858,7 @@
         <Property name="MergeConcavityThreshold" />
         <Property name="MergeNeckRatio" />
         <Property name="MergeBendRadius" />
+        <Property name="MergeConvexWeight" />
         <Property name="MergeHollowConvexity" />
         <Property name="BoundaryRefinementRings" />
         <Property name="ConcaveCreaseFactor" />

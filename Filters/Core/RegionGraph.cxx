@@ -32,18 +32,20 @@ void RegionGraph::Build(std::vector<RegionBoundary>& boundaries)
   for (size_t i = 0; i < boundaries.size();)
   {
     size_t j = i;
-    double length = 0.0, concavity = 0.0, bend = 0.0;
+    double length = 0.0, concavity = 0.0, bend = 0.0, localConcavity = 0.0, localBend = 0.0;
     while (j < boundaries.size() && boundaries[j].A == boundaries[i].A &&
       boundaries[j].B == boundaries[i].B)
     {
       length += boundaries[j].Length;
       concavity += boundaries[j].Concavity;
       bend += boundaries[j].Bend;
+      localConcavity += boundaries[j].LocalConcavity;
+      localBend += boundaries[j].LocalBend;
       ++j;
     }
     const Index a = boundaries[i].A, b = boundaries[i].B;
-    this->Links[a].push_back({ b, length, concavity, bend });
-    this->Links[b].push_back({ a, length, concavity, bend });
+    this->Links[a].push_back({ b, length, concavity, bend, localConcavity, localBend });
+    this->Links[b].push_back({ a, length, concavity, bend, localConcavity, localBend });
     i = j;
   }
 }
@@ -127,6 +129,8 @@ void RegionGraph::Merge(Index from, Index into)
       toInto->Length += l.Length;
       toInto->Concavity += l.Concavity;
       toInto->Bend += l.Bend;
+      toInto->LocalConcavity += l.LocalConcavity;
+      toInto->LocalBend += l.LocalBend;
       nl.erase(nl.begin() + static_cast<std::ptrdiff_t>(fromPos));
     }
     else
@@ -141,6 +145,8 @@ void RegionGraph::Merge(Index from, Index into)
         il.Length += l.Length;
         il.Concavity += l.Concavity;
         il.Bend += l.Bend;
+        il.LocalConcavity += l.LocalConcavity;
+        il.LocalBend += l.LocalBend;
         found = true;
         break;
       }

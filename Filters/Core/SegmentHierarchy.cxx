@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <utility>
 
 namespace meshseg
@@ -18,8 +19,9 @@ namespace
  * The faces around mesh edge `e` whose bend is measured: the faces with a
  * vertex of e, and with `radius` > 0 also the faces of fine segments a and b
  * reached from those through faces of the same segment whose centroids lie
- * within `radius` of e's midpoint. `stamp` (one entry per face, none equal
- * to `mark` on entry) marks the faces taken.
+ * within `radius` of e's midpoint and whose normals are within
+ * BendReachMinCosine of the normal of that segment's face at e. `stamp` (one
+ * entry per face, none equal to `mark` on entry) marks the faces taken.
  */
 void FacesAroundEdge(const TriMeshTopology& topo, const Points& V, const Points& centroids,
   const std::vector<Index>& faceLabels, Index e, Index a, Index b, double radius, std::vector<Index>& stamp,
@@ -43,6 +45,14 @@ void FacesAroundEdge(const TriMeshTopology& topo, const Points& V, const Points&
   }
   const Eigen::RowVector3d middle = 0.5 * (V.row(topo.EdgeVertices(e)[0]) + V.row(topo.EdgeVertices(e)[1]));
   const double r2 = radius * radius;
+  Eigen::RowVector3d sideNormal[2] = { Eigen::RowVector3d::Zero(), Eigen::RowVector3d::Zero() };
+  for (Index f : topo.EdgeFaces(e))
+  {
+    if (faceLabels[f] == a || faceLabels[f] == b)
+    {
+      sideNormal[faceLabels[f] == a ? 0 : 1] = topo.FaceNormals().row(f);
+    }
+  }
   for (std::size_t next = 0; next < faces.size(); ++next)
   {
     const Index f = faces[next];
@@ -54,7 +64,8 @@ void FacesAroundEdge(const TriMeshTopology& topo, const Points& V, const Points&
     {
       for (Index g : topo.EdgeFaces(topo.FaceEdge(f, k)))
       {
-        if (stamp[g] != mark && faceLabels[g] == faceLabels[f] && (centroids.row(g) - middle).squaredNorm() <= r2)
+        if (stamp[g] != mark && faceLabels[g] == faceLabels[f] && (centroids.row(g) - middle).squaredNorm() <= r2 &&
+          topo.FaceNormals().row(g).dot(sideNormal[faceLabels[g] == a ? 0 : 1]) >= BendReachMinCosine)
         {
           stamp[g] = mark;
           faces.push_back(g);
@@ -102,12 +113,46 @@ double BendAcross(const TriMeshTopology& topo, const Points& centroids, const st
   return (ub - ua).dot(towards) < 0.0 ? angle : -angle;
 }
 
+/// The bends across a boundary edge at the merge score's reach and at the
+/// neck test's (BendAcross, signed: concave positive).
+struct EdgeBends
+{
+  double Reach = 0.0;
+  double Local = 0.0;
+};
+
+/**
+ * The bends measured at boundary edges between one pair of fine segments,
+ * by edge midpoint: on a mesh whose edges are much shorter than the reach,
+ * an edge takes the bends of one measured within a fraction
+ * (BendSampleSpacing) of the reach, as those differ little there, and the
+ * walk over the faces within the reach is done for a few edges only.
+ */
+struct BendSamples
+{
+  std::vector<Eigen::RowVector3d> Midpoints;
+  std::vector<EdgeBends> Bends;
+
+  const EdgeBends* Near(const Eigen::RowVector3d& midpoint, double distance) const
+  {
+    for (std::size_t i = 0; i < this->Midpoints.size(); ++i)
+    {
+      if ((this->Midpoints[i] - midpoint).squaredNorm() <= distance * distance)
+      {
+        return &this->Bends[i];
+      }
+    }
+    return nullptr;
+  }
+};
+
 /// The boundaries between fine segments, one entry per mesh edge between
 /// faces of two segments: its length, length times its concave bend and
 /// length times its bend either way (BendAcross, over the faces within
-/// `radiusFraction` times the square root of the segments' component area).
-/// `convexBend` gets, per fine segment, the sum over its inner mesh edges
-/// that are convex of length times the dihedral angle.
+/// `radiusFraction` times the square root of the segments' component area;
+/// the same within NeckBendRadius for the Local terms). `convexBend` gets,
+/// per fine segment, the sum over its inner mesh edges of length times the
+/// dihedral angle, positive where convex and negative where concave.
 std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Points& V, const SegmentLabels& fine,
   const std::vector<double>& componentArea, double radiusFraction, const ProgressCallback& progress,
   std::vector<double>& convexBend)
@@ -119,9 +164,14 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
     centroids.row(f) = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
   }
   std::vector<RegionBoundary> boundaries;
+  std::map<std::pair<Index, Index>, BendSamples> samples;
   std::vector<Index> faces;
   std::vector<Index> stamp(static_cast<std::size_t>(topo.NumFaces()), -1);
   Index mark = 0;
+  const auto bendWithin = [&](Index e, Index a, Index b, double radius) {
+    FacesAroundEdge(topo, V, centroids, fine.FaceLabels, e, a, b, radius, stamp, mark++, faces);
+    return BendAcross(topo, centroids, fine.FaceLabels, a, b, faces);
+  };
   for (Index e = 0; e < topo.NumEdges(); ++e)
   {
     if (e % 65536 == 0)
@@ -132,23 +182,44 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
     if (ef.size() == 2 && fine.FaceLabels[ef[0]] == fine.FaceLabels[ef[1]])
     {
       const Eigen::RowVector3d nf = topo.FaceNormals().row(ef[0]), ng = topo.FaceNormals().row(ef[1]);
+      const double turn = topo.EdgeLength(e) * std::acos(std::clamp(nf.dot(ng), -1.0, 1.0));
       // Convex when the normals turn away from each other, as in BendAcross.
-      if ((ng - nf).dot(centroids.row(ef[1]) - centroids.row(ef[0])) >= 0.0)
-      {
-        convexBend[fine.FaceLabels[ef[0]]] += topo.EdgeLength(e) * std::acos(std::clamp(nf.dot(ng), -1.0, 1.0));
-      }
+      const bool convex = (ng - nf).dot(centroids.row(ef[1]) - centroids.row(ef[0])) >= 0.0;
+      convexBend[fine.FaceLabels[ef[0]]] += convex ? turn : -turn;
     }
     for (Index k = 1; k < ef.size(); ++k)
     {
       const Index a = fine.FaceLabels[ef[0]], b = fine.FaceLabels[ef[k]];
-      if (a != b)
+      if (a == b)
       {
-        const double length = topo.EdgeLength(e);
-        const double radius = radiusFraction * std::sqrt(componentArea[a]);
-        FacesAroundEdge(topo, V, centroids, fine.FaceLabels, e, a, b, radius, stamp, mark++, faces);
-        const double bend = BendAcross(topo, centroids, fine.FaceLabels, a, b, faces);
-        boundaries.push_back({ a, b, length, length * std::max(bend, 0.0), length * std::abs(bend) });
+        continue;
       }
+      const double length = topo.EdgeLength(e);
+      const double scale = std::sqrt(componentArea[a]);
+      const double radius = radiusFraction * scale;
+      const double spacing = BendSampleSpacing * radius;
+      const Eigen::RowVector3d middle = 0.5 * (V.row(topo.EdgeVertices(e)[0]) + V.row(topo.EdgeVertices(e)[1]));
+      // Edges as long as the spacing are measured each: there the faces
+      // around the edge weigh in the bend, and they differ from edge to edge.
+      BendSamples* pair = length < 0.5 * spacing ? &samples[std::minmax(a, b)] : nullptr;
+      const EdgeBends* near = pair ? pair->Near(middle, spacing) : nullptr;
+      EdgeBends bends;
+      if (near)
+      {
+        bends = *near;
+      }
+      else
+      {
+        bends.Reach = bendWithin(e, a, b, radius);
+        bends.Local = bendWithin(e, a, b, NeckBendRadius * scale);
+        if (pair)
+        {
+          pair->Midpoints.push_back(middle);
+          pair->Bends.push_back(bends);
+        }
+      }
+      boundaries.push_back({ a, b, length, length * std::max(bends.Reach, 0.0), length * std::abs(bends.Reach),
+        length * std::max(bends.Local, 0.0), length * std::abs(bends.Local) });
     }
   }
   return boundaries;
@@ -160,8 +231,8 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
  * root of the smaller segment's share of its component's area instead.
  */
 bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
-  const std::vector<double>& componentArea, double neckRatio, bool bySize, Index& a, Index& b,
-  double& score)
+  const std::vector<double>& componentArea, double neckRatio, double convexWeight, bool bySize, Index& a,
+  Index& b, double& score)
 {
   a = -1;
   double least = 0.0;
@@ -183,10 +254,17 @@ bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
       // the merge order there. A tolerance (1e-3 rad) looked cleaner but
       // left ties between zero-score pairs to the region ids, which cut CAD
       // boxes arbitrarily (Mech 0.089 -> 0.170 on the benchmark).
-      const bool smoothConvex = l.Concavity <= 0.0 && l.Bend <= NeckSmoothBend * l.Length;
+      const bool smoothConvex = l.LocalConcavity <= 0.0 && l.LocalBend <= NeckSmoothBend * l.Length;
       const bool neck = l.Length < neckRatio * std::sqrt(smaller) && !smoothConvex;
       const bool contact = !neck && l.Length < ContactRatio * std::sqrt(smaller);
-      const double value = l.Concavity / l.Length + (neck ? NeckPenalty : 0.0) + (contact ? ContactPenalty : 0.0);
+      // The convex offset (MergeConvexWeight) is for bends that are
+      // smooth, concave at the reach but not next to the boundary (across a
+      // curved handle); a crease, as concave next to the boundary as at the
+      // reach, keeps its whole concavity.
+      const double convex = l.Bend - l.Concavity;
+      const double sharpness = l.Concavity > 0.0 ? std::clamp(l.LocalConcavity / l.Concavity, 0.0, 1.0) : 0.0;
+      const double value = (l.Concavity - convexWeight * (1.0 - sharpness) * convex) / l.Length + (neck ? NeckPenalty : 0.0) +
+        (contact ? ContactPenalty : 0.0);
       const double key = bySize && componentArea[p] > 0.0 ? value * std::sqrt(smaller / componentArea[p]) : value;
       // Ties by region ids, not by the order of the links (which follows
       // the edge numbering, and so the vertex order of the faces).
@@ -279,19 +357,24 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
       double score = 0.0;
       // Past the automatic cut, small parts merge first (see the header).
       const bool pastAutomatic = automaticMerges >= 0;
-      if (!LeastScorePair(graph, area, segmentComponentArea, options.MergeNeckRatio, pastAutomatic, a, b, score))
+      if (!LeastScorePair(graph, area, segmentComponentArea, options.MergeNeckRatio, options.MergeConvexWeight,
+            pastAutomatic, a, b, score))
       {
         break;
       }
-      if (!pastAutomatic && !(score < options.MergeConcavityThreshold))
+      // A threshold of 0 turns the merging off: a convex boundary's score is
+      // below 0 (MergeConvexWeight), and would merge otherwise.
+      const bool merging = options.MergeConcavityThreshold > 0.0;
+      if (!pastAutomatic && !(merging && score < options.MergeConcavityThreshold))
       {
         // At the automatic cut, hollow segments are no parts: they join
         // their neighbours first (see the header), unless merging is off.
-        const double hollow = options.MergeConcavityThreshold > 0.0 ? options.MergeHollowConvexity : 0.0;
+        const double hollow = merging ? options.MergeHollowConvexity : 0.0;
         if (!HollowSegment(graph, area, convexBend, hollow, a, b, score))
         {
           automaticMerges = static_cast<Index>(order.size());
-          LeastScorePair(graph, area, segmentComponentArea, options.MergeNeckRatio, true, a, b, score);
+          LeastScorePair(graph, area, segmentComponentArea, options.MergeNeckRatio, options.MergeConvexWeight, true, a,
+            b, score);
         }
       }
       // The larger segment absorbs the smaller (ties: the smaller id stays).
@@ -306,7 +389,7 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
     {
       if (l.To == m.Into)
       {
-        convexBend[m.Into] += std::max(0.0, l.Bend - l.Concavity); // the convex part of their boundary
+        convexBend[m.Into] += l.Bend - 2.0 * l.Concavity; // their boundary's convex part less its concave part
       }
     }
     graph.Merge(m.From, m.Into);

@@ -100,6 +100,11 @@ void CheckInput(const TriMeshTopology& topo, const Points& V, const CurvatureRes
   CheckWeight(options.MergeNeckRatio, "MergeNeckRatio");
   CheckWeight(options.MergeBendRadius, "MergeBendRadius");
   CheckWeight(options.MergeHollowConvexity, "MergeHollowConvexity");
+  CheckWeight(options.MergeConvexWeight, "MergeConvexWeight");
+  if (options.MergeConvexWeight > 1.0)
+  {
+    throw Error("SegmentMesh: MergeConvexWeight must be in [0, 1]");
+  }
   CheckWeight(options.MergeConcavityThreshold, "MergeConcavityThreshold");
   if (options.BoundaryRefinementRings < 0 || options.BoundaryRefinementRings > 100)
   {

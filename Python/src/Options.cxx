@@ -170,6 +170,7 @@ const std::map<std::string, Setter>& Setters()
     { "merge_concavity_threshold", MESHSEG_REAL(Pipeline.Segmentation.MergeConcavityThreshold, 0.0, 3.2) },
     { "merge_neck_ratio", MESHSEG_REAL(Pipeline.Segmentation.MergeNeckRatio, 0.0, 1000.0) },
     { "merge_bend_radius", MESHSEG_REAL(Pipeline.Segmentation.MergeBendRadius, 0.0, 0.5) },
+    { "merge_convex_weight", MESHSEG_REAL(Pipeline.Segmentation.MergeConvexWeight, 0.0, 1.0) },
     { "merge_hollow_convexity", MESHSEG_REAL(Pipeline.Segmentation.MergeHollowConvexity, 0.0, 100.0) },
     { "boundary_refinement_rings", MESHSEG_INT(Pipeline.Segmentation.BoundaryRefinementRings, 0, 100) },
   };

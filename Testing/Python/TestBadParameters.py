@@ -108,6 +108,9 @@ for name in ("segmentation", "guided"):
         (name, "MergeHollowConvexity", NAN, "error:MergeHollowConvexity"),
         (name, "MergeHollowConvexity", -1.0, "clamp:0.0"),
         (name, "MergeHollowConvexity", 1e9, "clamp:100.0"),
+        (name, "MergeConvexWeight", NAN, "error:MergeConvexWeight"),
+        (name, "MergeConvexWeight", -1.0, "clamp:0.0"),
+        (name, "MergeConvexWeight", 2.0, "clamp:1.0"),
     ]
 cases += [
     ("curvatures", "NumberOfRings", 0, "clamp:1"),

@@ -25,6 +25,10 @@ struct RegionBoundary
   double Length;
   double Concavity; ///< length times the concave bend (SegmentHierarchy.cxx)
   double Bend = 0.0; ///< length times the bend, concave or convex
+  /// Concavity and Bend over the faces near the edge only (the neck test's
+  /// smoothness, SegmentHierarchy.h: NeckBendRadius).
+  double LocalConcavity = 0.0;
+  double LocalBend = 0.0;
 };
 
 /**
@@ -44,6 +48,8 @@ public:
     double Length;
     double Concavity; ///< sum over boundary edges of length * concave turn
     double Bend;      ///< sum over boundary edges of length * bend, either way
+    double LocalConcavity; ///< RegionBoundary::LocalConcavity, summed
+    double LocalBend;      ///< RegionBoundary::LocalBend, summed
   };
 
   explicit RegionGraph(Index n);

@@ -25,19 +25,23 @@
  *     fold towards each other; radians; each side's normal averaged over
  *     its faces around the edge and within
  *     SegmentationOptions::MergeBendRadius of it, so that the bend of a
- *     crease does not depend on the mesh's resolution); plus NeckPenalty when the boundary
+ *     crease does not depend on the mesh's resolution), less
+ *     MergeConvexWeight times the mean convex bend (a cut concave on one
+ *     side and convex on the other, across a curved handle or a bump, is
+ *     no part boundary); plus NeckPenalty when the boundary
  *     is a neck, shorter than MergeNeckRatio times the square root of the
  *     smaller segment's area (a limb on a narrow junction stays a part even
  *     where the junction is hardly concave, and merges last), unless the
  *     surface is smooth and convex across it (no concave edge, mean bend
- *     at most NeckSmoothBend: two patches of one round body are no parts);
+ *     at most NeckSmoothBend, both over the faces within NeckBendRadius:
+ *     two patches of one round body are no parts);
  *     plus ContactPenalty when such a smooth boundary is a mere contact,
  *     shorter than ContactRatio times the square root of the smaller
  *     segment's area;
  *  3. at the automatic cut (the first pair whose score reaches
  *     MergeConcavityThreshold), hollow segments first
- *     (SegmentationOptions::MergeHollowConvexity: a segment that curves
- *     outward too little to stand out, a cup's floor), smallest first, each
+ *     (SegmentationOptions::MergeHollowConvexity: a segment whose net
+ *     convex bend is too small to stand out, a cup's floor), smallest first, each
  *     into the neighbour across its least concave boundary (their score:
  *     that boundary's concavity, which may exceed the threshold); then
  *     step 2 goes on, and the automatic cut is at the first pair reaching
@@ -80,6 +84,35 @@ constexpr double NeckPenalty = 4.0;
 constexpr double NeckSmoothBend = 0.15;
 
 /**
+ * The reach of the neck test's bend (NeckSmoothBend), as a fraction of the
+ * square root of the component's area: whether the surface is smooth across
+ * a junction is a question about the faces next to it. At the merge score's
+ * reach (MergeBendRadius), a thin curved part (a glasses' temple) bends
+ * enough along its length that each cut across it read as a neck, and the
+ * part stayed in pieces.
+ */
+constexpr double NeckBendRadius = 0.01;
+
+/**
+ * The bend at a boundary edge averages a side's faces within the reach only
+ * where their normals are within this cosine (60 degrees) of the normal of
+ * the side's face at the edge: past that, the walk would go round a thin
+ * part (a handle, a temple, a finger) and average its far side in, and the
+ * side's normal would say nothing about the surface at the boundary.
+ */
+constexpr double BendReachMinCosine = 0.5;
+
+/**
+ * On a mesh whose edges are shorter than half this fraction of the reach,
+ * a boundary edge takes the bends measured at an edge of the same two
+ * segments within this fraction of the reach (each side's faces are then
+ * almost the same), so that the walk over the reach is done for a few
+ * edges per boundary and not for each: on millions of faces it was most of
+ * the segmentation's time. Coarser meshes measure every edge.
+ */
+constexpr double BendSampleSpacing = 0.25;
+
+/**
  * A boundary that is no neck (smooth and convex, see NeckSmoothBend) but
  * shorter than ContactRatio times the square root of the smaller segment's
  * area is a contact, a few edges where two segments touch, and its score
@@ -99,7 +132,8 @@ constexpr double ContactPenalty = 0.02;
  * @param V            the vertex positions.
  * @param fine         the fine segments (vertex and face labels, seeds).
  * @param options      MinimumSegmentAreaFraction, MergeNeckRatio,
- *                     MergeBendRadius and MergeConcavityThreshold (the
+ *                     MergeBendRadius, MergeConvexWeight,
+ *                     MergeHollowConvexity and MergeConcavityThreshold (the
  *                     automatic cut) are used.
  * @param progress     reported while the boundaries are measured (may be
  *                     empty; returning false aborts, throwing Aborted).

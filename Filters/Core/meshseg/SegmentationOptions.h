@@ -108,8 +108,9 @@ struct SegmentationOptions
    * two segments' faces, of the concave bend across the edge: the angle
    * between the area-weighted normals of either segment's faces around the
    * edge (and within MergeBendRadius of it), when the two sides fold
-   * towards each other, else 0 (radians). Repeatedly, the pair with the
-   * smallest concavity is merged (the larger segment keeps its seed) until
+   * towards each other, else 0 (radians), less MergeConvexWeight times
+   * the convex bend. Repeatedly, the pair with the smallest concavity is
+   * merged (the larger segment keeps its seed) until
    * the smallest reaches this threshold; pairs joined by a neck
    * (MergeNeckRatio) merge last. Finite, >= 0; 0 disables it (paper).
    * Default 0.08.
@@ -135,16 +136,33 @@ struct SegmentationOptions
    * only: that reach shrinks with the edges, so that a crease the fine
    * boundary passes one row of faces away bends less on a finer mesh of the
    * same shape, and real parts merge. The default is about the benchmark
-   * models' median edge length, so that it acts little there. Finite, >= 0.
-   * Default 0.01.
+   * models' median edge length. Faces turned more than BendReachMinCosine
+   * allows from the side's face at the edge are not reached
+   * (SegmentHierarchy.h), so that the far side of a thin part does not
+   * count. On remeshed and scanned surfaces, whose creases spread over
+   * several rows of small faces, 0.04 with MergeConvexWeight 0.5 does
+   * better (Documentation/Benchmark.md). Finite, >= 0. Default 0.01.
    */
   double MergeBendRadius = 0.01;
   /**
+   * How much of a boundary's convex bend offsets its concave bend in the
+   * merge score: the score is (concave bend - MergeConvexWeight * convex
+   * bend) averaged over the boundary's length. A cut across a curved handle
+   * or a body's bump is concave on one side and convex on the other, and
+   * no part boundary; a junction concave all round keeps its whole score.
+   * The offset is scaled down by the boundary's sharpness, its concavity
+   * next to it (NeckBendRadius) over its concavity at the reach: a crease
+   * keeps its whole score. 0 (default): the concave bend alone. Finite, in
+   * [0, 1].
+   */
+  double MergeConvexWeight = 0.0;
+  /**
    * A segment that does not stand out of the surface is no part. At the
-   * automatic cut of the merging above, a segment whose convex bend (the
-   * sum over its inner mesh edges that are convex of length times dihedral
-   * angle, a measure of how much it curves outward) is at most this times
-   * the square root of its area is hollow: the floor of a cup, the bottom
+   * automatic cut of the merging above, a segment whose net convex bend
+   * (the sum over its inner mesh edges of length times dihedral angle,
+   * convex edges counted positive and concave ones negative, a measure of
+   * how much it curves outward that bumps and noise cancel out of) is at
+   * most this times the square root of its area is hollow: the floor of a cup, the bottom
    * of a pocket, a dent. Each hollow segment, smallest first, joins the
    * neighbour across its least concave boundary before the cut is made,
    * however concave that boundary (then the merging goes on). For scale: a
