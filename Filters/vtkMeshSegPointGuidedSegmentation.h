@@ -119,8 +119,8 @@ public:
   /**
    * Segmentation: PathMode, LengthTerm, ConvexityTest, the five weights,
    * MinimumSegmentAreaFraction, ConcaveCreaseFactor, the merge hierarchy's
-   * MergeConcavityThreshold, MergeNeckRatio, MergeBendRadius and
-   * MergeHollowConvexity, and BoundaryRefinementRings: the properties of
+   * MergeConcavityThreshold, MergeNeckRatio, MergeBendRadius,
+   * MergeConvexWeight and MergeHollowConvexity, and BoundaryRefinementRings: the properties of
    * vtkMeshSegSegmentation, with their ranges and defaults.
    */
   vtkMeshSegSegmentationProperties();

@@ -146,7 +146,7 @@ public:
    * How far from a boundary its bend is measured in that merge, as a
    * fraction of the square root of the connected component's area (0: the
    * faces around each boundary edge only, whose reach shrinks on finer
-   * meshes; up to 0.5). Default 0.01. Meaning:
+   * meshes; up to 0.5). Default 0.03. Meaning:
    * meshseg::SegmentationOptions::MergeBendRadius.
    */
   vtkMeshSegMergeBendRadiusProperty();
@@ -155,8 +155,8 @@ public:
   ///@{
   /**
    * How much of a boundary's convex bend offsets its concave bend in that
-   * merge's score, less where the boundary is a crease (0: the concave
-   * bend alone; up to 1). Default 0.
+   * merge's score, never more than the concave bend and less where the
+   * boundary is a crease (0: the concave bend alone; up to 1). Default 1.
    * Meaning: meshseg::SegmentationOptions::MergeConvexWeight.
    */
   vtkMeshSegMergeConvexWeightProperty();

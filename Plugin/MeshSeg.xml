@@ -531,14 +531,14 @@
         <Documentation>Beyond the paper: a boundary shorter than this times sqrt(area of the smaller segment) merges last, so that arms and legs stay parts (0: off).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeBendRadius" label="Merge Bend Radius" command="SetMergeBendRadius"
-                            number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+                            number_of_elements="1" default_values="0.03" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.5" />
         <Documentation>Beyond the paper: how far from a boundary its bend is measured for that merge, as a fraction of sqrt(component area), so that a crease bends alike on a coarse and a fine mesh (0: the faces around each boundary edge).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeConvexWeight" label="Merge Convex Weight" command="SetMergeConvexWeight"
-                            number_of_elements="1" default_values="0" panel_visibility="advanced">
+                            number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Beyond the paper: how much of a boundary's convex bend offsets its concave bend in that merge's score, so that a cut concave on one side and convex on the other (across a curved handle, a bump) merges (0: the concave bend alone).</Documentation>
+        <Documentation>Beyond the paper: how much of a boundary's convex bend offsets its concave bend in that merge's score, so that a cut concave on one side and convex on the other (across a curved handle, a bump) merges; it cancels concavity and no more (0: the concave bend alone).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeHollowConvexity" label="Merge Hollow Convexity" command="SetMergeHollowConvexity"
                             number_of_elements="1" default_values="1.5" panel_visibility="advanced">
@@ -793,14 +793,14 @@
         <Documentation>Beyond the paper: a boundary shorter than this times sqrt(area of the smaller segment) merges last, so that arms and legs stay parts (0: off).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeBendRadius" label="Merge Bend Radius" command="SetMergeBendRadius"
-                            number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+                            number_of_elements="1" default_values="0.03" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.5" />
         <Documentation>Beyond the paper: how far from a boundary its bend is measured for that merge, as a fraction of sqrt(component area), so that a crease bends alike on a coarse and a fine mesh (0: the faces around each boundary edge).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeConvexWeight" label="Merge Convex Weight" command="SetMergeConvexWeight"
-                            number_of_elements="1" default_values="0" panel_visibility="advanced">
+                            number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Beyond the paper: how much of a boundary's convex bend offsets its concave bend in that merge's score, so that a cut concave on one side and convex on the other (across a curved handle, a bump) merges (0: the concave bend alone).</Documentation>
+        <Documentation>Beyond the paper: how much of a boundary's convex bend offsets its concave bend in that merge's score, so that a cut concave on one side and convex on the other (across a curved handle, a bump) merges; it cancels concavity and no more (0: the concave bend alone).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeHollowConvexity" label="Merge Hollow Convexity" command="SetMergeHollowConvexity"
                             number_of_elements="1" default_values="1.5" panel_visibility="advanced">

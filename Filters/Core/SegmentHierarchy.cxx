@@ -204,14 +204,16 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
       BendSamples* pair = length < 0.5 * spacing ? &samples[std::minmax(a, b)] : nullptr;
       const EdgeBends* near = pair ? pair->Near(middle, spacing) : nullptr;
       EdgeBends bends;
+      // The neck test's bend is measured at every edge: its reach is as
+      // short as the sampling's spacing, so a neighbour's says little.
+      bends.Local = bendWithin(e, a, b, NeckBendRadius * scale);
       if (near)
       {
-        bends = *near;
+        bends.Reach = near->Reach;
       }
       else
       {
         bends.Reach = bendWithin(e, a, b, radius);
-        bends.Local = bendWithin(e, a, b, NeckBendRadius * scale);
         if (pair)
         {
           pair->Midpoints.push_back(middle);
@@ -249,19 +251,28 @@ bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
         continue;
       }
       const double smaller = std::min(area[p], area[l.To]);
-      // Exactly no concave edge: on flat faces the bends are rounding noise
-      // of either sign, and which of those boundaries count as necks decides
-      // the merge order there. A tolerance (1e-3 rad) looked cleaner but
+      // No concave edge, or concave edges of at most a small share of the
+      // bend both next to the boundary and at the reach (NeckConcaveShare):
+      // on flat faces the bends are rounding noise of either sign, about
+      // half of it concave, and which of those boundaries count as necks
+      // decides the merge order there. An absolute tolerance (1e-3 rad)
       // left ties between zero-score pairs to the region ids, which cut CAD
-      // boxes arbitrarily (Mech 0.089 -> 0.170 on the benchmark).
-      const bool smoothConvex = l.LocalConcavity <= 0.0 && l.LocalBend <= NeckSmoothBend * l.Length;
+      // boxes arbitrarily (Mech 0.089 -> 0.170 on the benchmark). With the
+      // share next to the boundary alone, a teddy's limbs, slightly concave
+      // at their junctions, merged into its body (Teddy 0.040 -> 0.058).
+      const bool fewConcave = l.LocalConcavity <= 0.0 ||
+        (l.LocalConcavity <= NeckConcaveShare * l.LocalBend && l.Concavity <= NeckConcaveShare * l.Bend);
+      const bool smoothConvex = fewConcave && l.LocalBend <= NeckSmoothBend * l.Length;
       const bool neck = l.Length < neckRatio * std::sqrt(smaller) && !smoothConvex;
       const bool contact = !neck && l.Length < ContactRatio * std::sqrt(smaller);
       // The convex offset (MergeConvexWeight) is for bends that are
       // smooth, concave at the reach but not next to the boundary (across a
       // curved handle); a crease, as concave next to the boundary as at the
-      // reach, keeps its whole concavity.
-      const double convex = l.Bend - l.Concavity;
+      // reach, keeps its whole concavity. It cancels concavity and no more:
+      // a convex fold is no part boundary, but no better reason to merge
+      // than a flat one. Past that, the convex half of a mitre crease
+      // merged a tube's pieces across the mitre before the tube's own.
+      const double convex = std::min(l.Bend - l.Concavity, l.Concavity);
       const double sharpness = l.Concavity > 0.0 ? std::clamp(l.LocalConcavity / l.Concavity, 0.0, 1.0) : 0.0;
       const double value = (l.Concavity - convexWeight * (1.0 - sharpness) * convex) / l.Length + (neck ? NeckPenalty : 0.0) +
         (contact ? ContactPenalty : 0.0);
@@ -362,14 +373,11 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
       {
         break;
       }
-      // A threshold of 0 turns the merging off: a convex boundary's score is
-      // below 0 (MergeConvexWeight), and would merge otherwise.
-      const bool merging = options.MergeConcavityThreshold > 0.0;
-      if (!pastAutomatic && !(merging && score < options.MergeConcavityThreshold))
+      if (!pastAutomatic && !(score < options.MergeConcavityThreshold))
       {
         // At the automatic cut, hollow segments are no parts: they join
         // their neighbours first (see the header), unless merging is off.
-        const double hollow = merging ? options.MergeHollowConvexity : 0.0;
+        const double hollow = options.MergeConcavityThreshold > 0.0 ? options.MergeHollowConvexity : 0.0;
         if (!HollowSegment(graph, area, convexBend, hollow, a, b, score))
         {
           automaticMerges = static_cast<Index>(order.size());

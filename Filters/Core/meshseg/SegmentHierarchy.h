@@ -26,14 +26,16 @@
  *     its faces around the edge and within
  *     SegmentationOptions::MergeBendRadius of it, so that the bend of a
  *     crease does not depend on the mesh's resolution), less
- *     MergeConvexWeight times the mean convex bend (a cut concave on one
- *     side and convex on the other, across a curved handle or a bump, is
- *     no part boundary); plus NeckPenalty when the boundary
+ *     MergeConvexWeight times the mean convex bend, but never more than
+ *     the concave bend (a cut concave on one side and convex on the other,
+ *     across a curved handle or a bump, is no part boundary; a convex fold
+ *     is none either, but no better reason to merge than a flat cut); plus NeckPenalty when the boundary
  *     is a neck, shorter than MergeNeckRatio times the square root of the
  *     smaller segment's area (a limb on a narrow junction stays a part even
  *     where the junction is hardly concave, and merges last), unless the
- *     surface is smooth and convex across it (no concave edge, mean bend
- *     at most NeckSmoothBend, both over the faces within NeckBendRadius:
+ *     surface is smooth and convex across it (no concave edge, or at most
+ *     NeckConcaveShare of its bend concave there and at the reach; mean
+ *     bend at most NeckSmoothBend; over the faces within NeckBendRadius:
  *     two patches of one round body are no parts);
  *     plus ContactPenalty when such a smooth boundary is a mere contact,
  *     shorter than ContactRatio times the square root of the smaller
@@ -82,6 +84,16 @@ constexpr double NeckPenalty = 4.0;
  * Documentation/PaperMapping.md.)
  */
 constexpr double NeckSmoothBend = 0.15;
+
+/**
+ * The share of its bend that such a smooth boundary may have concave, both
+ * next to it (as NeckSmoothBend) and at the merge score's reach: near the
+ * junctions of a round body's limbs a few of its edges are concave, and
+ * with none allowed, three patches of a sphere carrying six arms met on
+ * "necks" and stayed apart. On flat faces the bends are rounding noise,
+ * about half of it concave, and those boundaries stay necks.
+ */
+constexpr double NeckConcaveShare = 0.1;
 
 /**
  * The reach of the neck test's bend (NeckSmoothBend), as a fraction of the

@@ -109,7 +109,7 @@ struct SegmentationOptions
    * between the area-weighted normals of either segment's faces around the
    * edge (and within MergeBendRadius of it), when the two sides fold
    * towards each other, else 0 (radians), less MergeConvexWeight times
-   * the convex bend. Repeatedly, the pair with the smallest concavity is
+   * the convex bend (at most the concave one). Repeatedly, the pair with the smallest concavity is
    * merged (the larger segment keeps its seed) until
    * the smallest reaches this threshold; pairs joined by a neck
    * (MergeNeckRatio) merge last. Finite, >= 0; 0 disables it (paper).
@@ -135,27 +135,30 @@ struct SegmentationOptions
    * (reached through faces of the side). With 0, the faces around the edge
    * only: that reach shrinks with the edges, so that a crease the fine
    * boundary passes one row of faces away bends less on a finer mesh of the
-   * same shape, and real parts merge. The default is about the benchmark
-   * models' median edge length. Faces turned more than BendReachMinCosine
-   * allows from the side's face at the edge are not reached
-   * (SegmentHierarchy.h), so that the far side of a thin part does not
-   * count. On remeshed and scanned surfaces, whose creases spread over
-   * several rows of small faces, 0.04 with MergeConvexWeight 0.5 does
-   * better (Documentation/Benchmark.md). Finite, >= 0. Default 0.01.
+   * same shape, and real parts merge. Faces turned more than
+   * BendReachMinCosine allows from the side's face at the edge are not
+   * reached (SegmentHierarchy.h), so that the far side of a thin part does
+   * not count. The default, about three of the benchmark models' median
+   * edge lengths, reads a crease alike whether it is one row of large faces
+   * or spread over several rows of small ones (remeshed and scanned
+   * surfaces); with it, the roundness of a body reads as concavity at
+   * some cuts, which MergeConvexWeight cancels (Documentation/Benchmark.md).
+   * Finite, >= 0. Default 0.03.
    */
-  double MergeBendRadius = 0.01;
+  double MergeBendRadius = 0.03;
   /**
    * How much of a boundary's convex bend offsets its concave bend in the
-   * merge score: the score is (concave bend - MergeConvexWeight * convex
-   * bend) averaged over the boundary's length. A cut across a curved handle
-   * or a body's bump is concave on one side and convex on the other, and
-   * no part boundary; a junction concave all round keeps its whole score.
-   * The offset is scaled down by the boundary's sharpness, its concavity
-   * next to it (NeckBendRadius) over its concavity at the reach: a crease
-   * keeps its whole score. 0 (default): the concave bend alone. Finite, in
-   * [0, 1].
+   * merge score: the score is (concave bend - MergeConvexWeight * the
+   * smaller of the convex and the concave bend) averaged over the
+   * boundary's length, so never below 0. A cut across a curved handle or a
+   * body's bump is concave on one side and convex on the other, and no
+   * part boundary; a junction concave all round keeps its whole score. The
+   * offset is scaled down by the boundary's sharpness, its concavity next
+   * to it (NeckBendRadius) over its concavity at the reach: a crease keeps
+   * its whole score. 0: the concave bend alone. Finite, in [0, 1].
+   * Default 1.
    */
-  double MergeConvexWeight = 0.0;
+  double MergeConvexWeight = 1.0;
   /**
    * A segment that does not stand out of the surface is no part. At the
    * automatic cut of the merging above, a segment whose net convex bend
