@@ -8,7 +8,11 @@
 #              count for each model, cut from the same hierarchy (summary.md,
 #              models.csv, ri_by_category.png, segmentations.png)
 #   paper/     the paper's literal method, --paper (summary.md, models.csv)
-# usage (from anywhere): bash Benchmarks/update-results.sh [BUILD_DIR [DATADIR]]
+#   remeshed/  with REMESHED_DIR: the defaults on the benchmark's remeshed
+#              copies in that folder (made by ../shared/tools/remesh, see
+#              Documentation/Benchmark.md): summary.md, models.csv and the
+#              contact sheet segmentations.png
+# usage (from anywhere): [REMESHED_DIR=DIR] bash Benchmarks/update-results.sh [BUILD_DIR [DATADIR]]
 # BUILD_DIR defaults to build/, DATADIR to ../shared/data/psb (both relative to
 # the repository root). Renders off screen: runs under xvfb-run when there is
 # no display.
@@ -28,8 +32,21 @@ trap 'rm -rf "$scratch"' EXIT
 run "$meshseg" benchmark "$data" --out "$scratch/auto"
 run "$meshseg" benchmark "$data" --out "$scratch/by-model" --segments by-model
 run "$meshseg" benchmark "$data" --out "$scratch/paper" --paper
+remeshed=${REMESHED_DIR:-}
+if [ -n "$remeshed" ]; then
+  [ -f "$remeshed/manifest.tsv" ] || { echo "update-results.sh: no $remeshed/manifest.tsv" >&2; exit 1; }
+  run "$meshseg" benchmark "$remeshed" --out "$scratch/remeshed"
+fi
+# A run without the copies keeps the remeshed results it finds.
+[ -n "$remeshed" ] || { [ -d "$out/remeshed" ] && cp -r "$out/remeshed" "$scratch/kept-remeshed"; } || true
 rm -rf "$out"
 mkdir -p "$out/auto" "$out/by-model" "$out/paper"
+if [ -n "$remeshed" ]; then
+  mkdir -p "$out/remeshed"
+  cp "$scratch"/remeshed/{summary.md,models.csv,segmentations.png} "$out/remeshed/"
+elif [ -d "$scratch/kept-remeshed" ]; then
+  cp -r "$scratch/kept-remeshed" "$out/remeshed"
+fi
 cp "$scratch"/auto/{summary.md,models.csv,ri_by_category.png,seconds_by_faces.png,segmentations.png} "$out/auto/"
 cp "$scratch"/by-model/{summary.md,models.csv,ri_by_category.png,segmentations.png} "$out/by-model/"
 cp "$scratch"/paper/{summary.md,models.csv} "$out/paper/"
