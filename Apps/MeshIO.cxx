@@ -3,17 +3,15 @@
 
 #include "Commands.h"
 
+#include "vtkMeshSegErrorObserver.h"
 #include "vtkMeshSegMeshReader.h"
 
 #include "vtkAlgorithm.h"
-#include "vtkCallbackCommand.h"
-#include "vtkCommand.h"
 #include "vtkCellArray.h"
 #include "vtkDataObject.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkTriangleFilter.h"
-#include "vtkExecutive.h"
 #include "vtkNew.h"
 #include "vtkOBJWriter.h"
 #include "vtkPLYWriter.h"
@@ -31,47 +29,12 @@
 
 namespace meshsegapp
 {
-namespace
-{
-/// Collects the error events of an algorithm and its executive, so that the
-/// reader's own message reaches the user once, without the executive's noise.
-struct ErrorCounter
-{
-  int Errors = 0;
-  std::string First;
-  static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
-  {
-    auto* self = static_cast<ErrorCounter*>(clientData);
-    if (self->Errors++ == 0 && callData)
-    {
-      self->First = static_cast<const char*>(callData);
-      // Drop VTK's "ERROR: In file, line N\nvtkClass (0x...): " prefix.
-      const auto colon = self->First.find("): ");
-      if (colon != std::string::npos)
-      {
-        self->First.erase(0, colon + 3);
-      }
-      while (!self->First.empty() && (self->First.back() == '\n' || self->First.back() == ' '))
-      {
-        self->First.pop_back();
-      }
-    }
-  }
-};
-} // namespace
-
 bool RunQuietly(const std::function<bool()>& call, vtkObject* object, std::string& error)
 {
-  ErrorCounter counter;
-  vtkNew<vtkCallbackCommand> cb;
-  cb->SetClientData(&counter);
-  cb->SetCallback(&ErrorCounter::Callback);
-  const unsigned long tag = object->AddObserver(vtkCommand::ErrorEvent, cb);
-  const bool ok = call();
-  object->RemoveObserver(tag);
-  if (!ok || counter.Errors > 0)
+  vtkMeshSegErrorObserver observer(object);
+  if (!call() || observer.HasError())
   {
-    error = counter.First.empty() ? "unknown error" : counter.First;
+    error = observer.HasError() ? observer.GetFirstMessage() : "unknown error";
     return false;
   }
   return true;
@@ -79,18 +42,11 @@ bool RunQuietly(const std::function<bool()>& call, vtkObject* object, std::strin
 
 bool RunAlgorithm(vtkAlgorithm* algorithm, std::string& error)
 {
-  ErrorCounter counter;
-  vtkNew<vtkCallbackCommand> cb;
-  cb->SetClientData(&counter);
-  cb->SetCallback(&ErrorCounter::Callback);
-  const unsigned long a = algorithm->AddObserver(vtkCommand::ErrorEvent, cb);
-  const unsigned long e = algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, cb);
+  vtkMeshSegErrorObserver observer(algorithm);
   algorithm->Update();
-  algorithm->RemoveObserver(a);
-  algorithm->GetExecutive()->RemoveObserver(e);
-  if (counter.Errors > 0)
+  if (observer.HasError())
   {
-    error = counter.First.empty() ? "unknown error" : counter.First;
+    error = observer.GetFirstMessage();
     return false;
   }
   return true;

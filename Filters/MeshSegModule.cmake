@@ -52,6 +52,8 @@ list(APPEND private_headers "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegPolygonCells
 vtk_module_add_module(MeshSeg::Filters
   CLASSES ${classes}
   HEADERS "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegPropertyMacros.h"
+  # Header only, for the module and the meshseg tool: the first error of a VTK object.
+  NOWRAP_HEADERS "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegErrorObserver.h"
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
 vtk_module_include(MeshSeg::Filters

@@ -1,15 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegMeshReader.h"
 
+#include "vtkMeshSegErrorObserver.h"
 #include "vtkMeshSegFileReader.h"
 #include "vtkMeshSegOFFReader.h"
 #include "vtkMeshSegPLYReader.h"
 #include "vtkMeshSegValidateMesh.h"
 
-#include "vtkCallbackCommand.h"
-#include "vtkCommand.h"
 #include "vtkErrorCode.h"
-#include "vtkExecutive.h"
 #include "vtkGenericDataObjectReader.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -35,64 +33,13 @@ vtkStandardNewMacro(vtkMeshSegMeshReader);
 
 namespace
 {
-/// The first error an algorithm or its executive reports while this lives,
-/// without VTK's "ERROR: In FILE, line N\nvtkClass (0x...): " prefix. While
-/// observed, the errors are not printed.
-class FirstError
-{
-public:
-  explicit FirstError(vtkAlgorithm* algorithm)
-    : Algorithm(algorithm)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback(&FirstError::OnError);
-    this->Tags[0] = algorithm->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    this->Tags[1] = algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-  }
-  ~FirstError()
-  {
-    this->Algorithm->RemoveObserver(this->Tags[0]);
-    this->Algorithm->GetExecutive()->RemoveObserver(this->Tags[1]);
-  }
-  FirstError(const FirstError&) = delete;
-  FirstError& operator=(const FirstError&) = delete;
-
-  bool Seen = false;
-  std::string Message;
-
-private:
-  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
-  {
-    auto* self = static_cast<FirstError*>(clientData);
-    if (self->Seen)
-    {
-      return;
-    }
-    self->Seen = true;
-    self->Message = callData ? static_cast<const char*>(callData) : "unknown error";
-    const auto colon = self->Message.find("): ");
-    if (colon != std::string::npos)
-    {
-      self->Message.erase(0, colon + 3);
-    }
-    while (!self->Message.empty() && (self->Message.back() == '\n' || self->Message.back() == ' '))
-    {
-      self->Message.pop_back();
-    }
-  }
-
-  vtkAlgorithm* Algorithm;
-  vtkNew<vtkCallbackCommand> Callback;
-  unsigned long Tags[2] = { 0, 0 };
-};
-
 /// Updates `algorithm` for the whole data (piece 0 of 1, also under MPI):
 /// its first error, or an empty string.
 std::string RunWhole(vtkAlgorithm* algorithm)
 {
-  FirstError error(algorithm);
+  vtkMeshSegErrorObserver error(algorithm);
   algorithm->UpdatePiece(0, 1, 0);
-  return error.Seen ? error.Message : std::string();
+  return error.HasError() ? error.GetFirstMessage() : std::string();
 }
 
 
@@ -305,11 +252,12 @@ int vtkMeshSegMeshReader::RequestData(
   }
   if (auto* legacy = vtkGenericDataObjectReader::SafeDownCast(reader))
   {
-    FirstError error(legacy);
+    vtkMeshSegErrorObserver error(legacy);
     const bool polyData = legacy->IsFilePolyData() != 0;
-    if (error.Seen)
+    if (error.HasError())
     {
-      return refuse(vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + error.Message);
+      return refuse(
+        vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + error.GetFirstMessage());
     }
     if (!polyData)
     {
