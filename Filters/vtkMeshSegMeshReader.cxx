@@ -6,6 +6,7 @@
 #include "vtkMeshSegOFFReader.h"
 #include "vtkMeshSegPLYReader.h"
 #include "vtkMeshSegValidateMesh.h"
+#include "vtkMeshSegXMLPolyDataReader.h"
 
 #include "vtkErrorCode.h"
 #include "vtkGenericDataObjectReader.h"
@@ -17,8 +18,6 @@
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
-#include "vtkXMLDataElement.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -41,7 +40,6 @@ std::string RunWhole(vtkAlgorithm* algorithm)
   algorithm->UpdatePiece(0, 1, 0);
   return error.HasError() ? error.GetFirstMessage() : std::string();
 }
-
 
 /// Why VTK 9.2's vtkSTLReader must not read `path`, or an empty string.
 /// It reads a file as binary STL unless vtksys calls it text (by its first
@@ -80,46 +78,6 @@ std::string BinarySTLProblem(const std::string& path)
   return std::string();
 }
 
-/// vtkXMLPolyDataReader refusing, as it reads a piece's description, a
-/// Points array of other than 3 components: VTK 9.2 reads such an array,
-/// cannot make it the points, and leaks it with its iterator.
-class XMLPolyDataReader : public vtkXMLPolyDataReader
-{
-public:
-  static XMLPolyDataReader* New();
-  vtkTypeMacro(XMLPolyDataReader, vtkXMLPolyDataReader);
-
-protected:
-  XMLPolyDataReader() = default;
-  ~XMLPolyDataReader() override = default;
-
-  int ReadPiece(vtkXMLDataElement* ePiece) override
-  {
-    if (!this->Superclass::ReadPiece(ePiece))
-    {
-      return 0;
-    }
-    vtkXMLDataElement* points = this->PointElements ? this->PointElements[this->Piece] : nullptr;
-    for (int i = 0; points && i < points->GetNumberOfNestedElements(); ++i)
-    {
-      int components = 1;
-      points->GetNestedElement(i)->GetScalarAttribute("NumberOfComponents", components);
-      if (components != 3)
-      {
-        vtkErrorMacro("piece " << this->Piece << ": the Points array has " << components
-                               << " components; points have 3");
-        return 0;
-      }
-    }
-    return 1;
-  }
-
-private:
-  XMLPolyDataReader(const XMLPolyDataReader&) = delete;
-  XMLPolyDataReader& operator=(const XMLPolyDataReader&) = delete;
-};
-vtkStandardNewMacro(XMLPolyDataReader);
-
 template <class Reader>
 vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path)
 {
@@ -149,7 +107,7 @@ vtkSmartPointer<vtkAlgorithm> ReaderFor(const std::string& ext, const std::strin
   }
   if (ext == "vtp")
   {
-    return NewReader<XMLPolyDataReader>(path);
+    return NewReader<vtkMeshSegXMLPolyDataReader>(path);
   }
   if (ext == "vtk")
   {
