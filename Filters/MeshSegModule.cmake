@@ -29,7 +29,8 @@ list(TRANSFORM classes PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
 # mesh, the mesh-to-input mapping of results, the output arrays, the shared
 # filter glue (ports, options), progress and abort, the distributed (MPI)
 # execution; the PLY reader's header (VTK-free), value decoding (VTK-free)
-# and data; the read path's .vtp reader.
+# and data; the read path's .vtp reader and its bound on what an XML data
+# array holds.
 set(private_names
   vtkMeshSegCoreMesh
   vtkMeshSegDistributedMesh
@@ -40,6 +41,7 @@ set(private_names
   vtkMeshSegPLYMesh
   vtkMeshSegPLYValues
   vtkMeshSegProgress
+  vtkMeshSegXMLArrayData
   vtkMeshSegXMLPolyDataReader
   )
 set(private_sources ${private_names} vtkMeshSegDistributedMeshMerge)

@@ -33,7 +33,12 @@
  *   header announces N triangles, but the file's S bytes hold M ..."; for
  *   a .vtp file whose Points array has other than 3 components (which VTK
  *   9.2 would read and leak), "piece P: the Points array has N components;
- *   points have 3".
+ *   points have 3"; for a .vtp file announcing more than an array's data
+ *   holds (VTK 9.2 would allocate for the announced size), e.g. "piece P:
+ *   the Points array must hold V values (T tuples of 3 components), but its
+ *   data holds at most M", "piece P: the Polys offsets end at E, so the
+ *   connectivity array must hold E values, but its data holds at most M" (see
+ *   vtkMeshSegXMLPolyDataReader).
  *
  * Under MPI the file is read once, by piece 0; the other pieces are empty.
  *

@@ -9,11 +9,9 @@
 #include "vtkMeshSegMeshReader.h"
 
 #include "MeshSegTestCheck.h"
+#include "MeshSegTestMeshReader.h"
 
-#include "vtkCallbackCommand.h"
-#include "vtkCommand.h"
 #include "vtkErrorCode.h"
-#include "vtkExecutive.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -23,8 +21,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
 #include <string>
 
 namespace
@@ -41,18 +37,18 @@ const char* const STL = "solid t\n"
                         "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
                         "facet normal 1 1 1\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
                         "endsolid t\n";
-const char* const VTP = "<?xml version=\"1.0\"?>\n"
-                        "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
-                        "<Piece NumberOfPoints=\"4\" NumberOfPolys=\"4\">\n<Points>\n"
-                        "<DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">"
-                        "0 0 0 1 0 0 0 1 0 0 0 1</DataArray>\n</Points>\n<Polys>\n"
-                        "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">"
-                        "0 2 1 0 1 3 0 3 2 1 2 3</DataArray>\n"
-                        "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3 6 9 12</DataArray>\n"
-                        "</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
-const std::string Legacy = "# vtk DataFile Version 3.0\ntetrahedron\nASCII\nDATASET POLYDATA\n"
-                           "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nPOLYGONS 4 16\n";
-const std::string LegacyFaces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+
+using namespace MeshSegTestMeshReader;
+
+std::string Folder()
+{
+  return TestFolder("TestMeshReader");
+}
+
+std::string Write(const std::string& name, const std::string& text)
+{
+  return WriteFile(Folder() + "/" + name, text);
+}
 
 /// The tetrahedron as binary STL (little-endian floats): `count` in the
 /// header (4 is right), then the 4 triangles.
@@ -82,81 +78,6 @@ std::string BinarySTL(std::uint32_t count)
   return bytes;
 }
 
-std::string Folder()
-{
-  const char* temp = std::getenv("MESHSEG_TEMP_DIR");
-  const std::string folder = std::string(temp ? temp : ".") + "/TestMeshReader";
-  std::filesystem::create_directories(folder);
-  return folder;
-}
-
-std::string Write(const std::string& name, const std::string& text)
-{
-  const std::string path = Folder() + "/" + name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
-
-/// Errors of a reader and its executive: how many, and the first message.
-struct Errors
-{
-  int Count = 0;
-  std::string First;
-  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
-  {
-    auto* self = static_cast<Errors*>(clientData);
-    if (self->Count++ == 0 && callData)
-    {
-      self->First = static_cast<const char*>(callData);
-    }
-  }
-};
-
-/// Reads `path` (piece `piece` of `pieces`) with `reader`; the errors seen.
-Errors Read(vtkMeshSegMeshReader* reader, const std::string& path, int piece = 0, int pieces = 1)
-{
-  Errors errors;
-  vtkNew<vtkCallbackCommand> callback;
-  callback->SetClientData(&errors);
-  callback->SetCallback(&Errors::OnError);
-  const unsigned long a = reader->AddObserver(vtkCommand::ErrorEvent, callback);
-  const unsigned long e = reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, callback);
-  reader->SetFileName(path.c_str());
-  reader->UpdatePiece(piece, pieces, 0);
-  reader->RemoveObserver(a);
-  reader->GetExecutive()->RemoveObserver(e);
-  if (errors.Count > 0)
-  {
-    std::cout << "expected error seen: " << errors.First.substr(errors.First.find("): ") + 3);
-  }
-  return errors;
-}
-
-/// A good tetrahedron: 4 points, 4 triangles, no error.
-void CheckTetrahedron(const std::string& path)
-{
-  vtkNew<vtkMeshSegMeshReader> reader;
-  const Errors errors = Read(reader, path);
-  vtkPolyData* mesh = reader->GetOutput();
-  CHECK(errors.Count == 0 && reader->GetErrorCode() == vtkErrorCode::NoError, path << " reads");
-  CHECK(mesh->GetNumberOfPoints() == 4 && mesh->GetNumberOfPolys() == 4 && mesh->GetNumberOfCells() == 4,
-    path << ": 4 points and 4 faces, got " << mesh->GetNumberOfPoints() << " and " << mesh->GetNumberOfCells());
-}
-
-/// A bad file: one error whose message holds `text`, error code `code`, an
-/// empty output.
-void CheckRefused(const std::string& path, const std::string& text, unsigned long code)
-{
-  vtkNew<vtkMeshSegMeshReader> reader;
-  const Errors errors = Read(reader, path);
-  vtkPolyData* mesh = reader->GetOutput();
-  CHECK(errors.Count > 0 && errors.First.find(text) != std::string::npos,
-    path << ": the first error names '" << text << "', got: " << errors.First);
-  CHECK(reader->GetErrorCode() == code,
-    path << ": error code " << vtkErrorCode::GetStringFromErrorCode(code) << ", got "
-         << vtkErrorCode::GetStringFromErrorCode(reader->GetErrorCode()));
-  CHECK(mesh->GetNumberOfPoints() == 0 && mesh->GetNumberOfCells() == 0, path << ": empty output");
-}
 } // namespace
 
 int TestMeshReader(int, char*[])
@@ -227,6 +148,25 @@ int TestMeshReader(int, char*[])
   std::string components = VTP;
   components.replace(components.find(" NumberOfComponents=\"3\""), 23, "");
   CheckRefused(Write("components.vtp", components), "piece 0: the Points array has 1 components; points have 3",
+    vtkErrorCode::FileFormatError);
+  // The fuzzer's .vtp file whose offsets decode to garbage, for which VTK 9.2
+  // allocated the last offset's connectivity (regressions/FuzzMeshReader/
+  // vtp_offsets_unchecked_connectivity_size): refused for its cut points, and
+  // with its points whole, for its offsets.
+  const std::string fuzzed = "<?x?><VTKFile>\n<PolyData><Piece NumberOfPoints=\"4\" NumberOfPolys=\"2\">\n<Points>"
+                             "<DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"binary\">MAAAAPw="
+                             "</DataArray>\n</Points>\n<Polys>\n<DataArray type=\"Int32\" Name=\"connectivity\">M"
+                             "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"binary\">"
+                             "EAAAAAMAAAAGDatr</DataArray></Polys>\n</Piece>\n</PolyData>\n</VTKFile>";
+  CheckRefused(Write("fuzzed-offsets.vtp", fuzzed),
+    "piece 0: the Points array must hold 12 values (4 tuples of 3 components), but its data holds at most 0",
+    vtkErrorCode::FileFormatError);
+  std::string wholePoints = fuzzed;
+  wholePoints.replace(wholePoints.find("MAAAAPw="), 8,
+    "MAAAAAAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAAAAAACAPw==");
+  CheckRefused(Write("fuzzed-offsets-whole-points.vtp", wholePoints),
+    "piece 0: the Polys offsets end at 1806372102, so the connectivity array must hold 1806372102 values, but "
+    "its data holds at most 1",
     vtkErrorCode::FileFormatError);
   {
     vtkNew<vtkMeshSegMeshReader> reader;

@@ -3,17 +3,20 @@
 regression inputs (regressions/FuzzMeshReader/). An input is one byte that
 chooses the extension (its value modulo 6 indexes off ply obj stl vtp vtk, as
 FuzzMeshReader.cxx decodes it) followed by the file. The corpus holds a
-valid tetrahedron in every format (both encodings where a format has two)
-and a few broken files; the regressions are the two PLY files that crashed
-VTK's vtkPLYReader, the tool's PLY reader before vtkMeshSegPLYReader (the
-other files there are the target's own findings, copied in as found and
-left alone here). The files are committed; rerun after a change:
+valid tetrahedron in every format (both encodings where a format has two;
+.vtp also appended, raw or base64, and zlib-compressed) and a few broken
+files; the regressions written here are the two PLY files that crashed
+VTK's vtkPLYReader, the tool's PLY reader before vtkMeshSegPLYReader, and
+.vtp files for which VTK 9.2's vtkXMLPolyDataReader crashed or allocated
+for an announced size the data does not hold (the other files there are the
+target's own findings, copied in as found and left alone here). The files are committed; rerun after a change:
 
   python3 Testing/Fuzz/make_mesh_reader_corpus.py
 """
 import base64
 import os
 import struct
+import zlib
 
 FUZZ = os.path.dirname(os.path.abspath(__file__))
 CORPUS = os.path.join(FUZZ, "corpus", "FuzzMeshReader")
@@ -80,7 +83,7 @@ def stl_binary():
     return out
 
 
-def vtp(connectivity, offsets, binary=False):
+def vtp(connectivity, offsets, binary=False, points=4):
     def array(kind, name, components, values, fmt):
         attributes = 'type="%s"%s NumberOfComponents="%d"' % (kind, ' Name="%s"' % name if name else "", components)
         if not binary:
@@ -89,12 +92,44 @@ def vtp(connectivity, offsets, binary=False):
         return '<DataArray %s format="binary">%s</DataArray>\n' % (
             attributes, base64.b64encode(struct.pack("<I", len(raw)) + raw).decode())
     return ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="0.1" byte_order="LittleEndian" '
-            'header_type="UInt32">\n<PolyData>\n<Piece NumberOfPoints="4" NumberOfPolys="%d">\n<Points>\n'
-            % len(offsets)
+            'header_type="UInt32">\n<PolyData>\n<Piece NumberOfPoints="%d" NumberOfPolys="%d">\n<Points>\n'
+            % (points, len(offsets))
             + array("Float32", None, 3, [c for p in POINTS for c in p], "f")
             + "</Points>\n<Polys>\n" + array("Int32", "connectivity", 1, connectivity, "i")
             + array("Int32", "offsets", 1, offsets, "i")
             + "</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n").encode()
+
+
+def vtp_appended(encoding, compressed=False, points_header=None):
+    """The tetrahedron with its arrays in the appended data (encoding "raw" or
+    "base64"), zlib-compressed or not, as vtkXMLPolyDataWriter writes it; for
+    compressed data, points_header replaces words of the Points array's
+    compression header (0: block count, 1: block size, 2: last block's size)."""
+    arrays = [("Float32", None, 3, [c for p in POINTS for c in p], "f"),
+              ("Int32", "connectivity", 1, connectivity, "i"), ("Int32", "offsets", 1, [3, 6, 9, 12], "i")]
+    elements, blob = [], b""
+    for kind, name, components, values, fmt in arrays:
+        raw = struct.pack("<%d%s" % (len(values), fmt), *values)
+        if compressed:
+            words = [1, 32768, len(raw), 0]
+            body = zlib.compress(raw)
+            words[3] = len(body)
+            for index, value in (points_header or {}).items() if name is None else ():
+                words[index] = value
+            header = struct.pack("<4I", *words)
+            data = base64.b64encode(header) + base64.b64encode(body) if encoding == "base64" else header + body
+        else:
+            data = struct.pack("<I", len(raw)) + raw
+            data = base64.b64encode(data) if encoding == "base64" else data
+        elements.append('<DataArray type="%s"%s NumberOfComponents="%d" format="appended" offset="%d"/>\n'
+                        % (kind, ' Name="%s"' % name if name else "", components, len(blob)))
+        blob += data
+    return ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="0.1" byte_order="LittleEndian" '
+            'header_type="UInt32"%s>\n<PolyData>\n<Piece NumberOfPoints="4" NumberOfPolys="4">\n<Points>\n'
+            % (' compressor="vtkZLibDataCompressor"' if compressed else "")
+            + elements[0] + "</Points>\n<Polys>\n" + elements[1] + elements[2]
+            + '</Polys>\n</Piece>\n</PolyData>\n<AppendedData encoding="%s">\n_' % encoding).encode() + blob + (
+            b"\n</AppendedData>\n</VTKFile>\n")
 
 
 def legacy(faces=FACES, binary=False):
@@ -125,6 +160,9 @@ valid = {
     "tetra_stl_binary": ("stl", stl_binary()),
     "tetra_vtp_ascii": ("vtp", vtp(connectivity, [3, 6, 9, 12])),
     "tetra_vtp_binary": ("vtp", vtp(connectivity, [3, 6, 9, 12], binary=True)),
+    "tetra_vtp_appended_raw": ("vtp", vtp_appended("raw")),
+    "tetra_vtp_appended_raw_zlib": ("vtp", vtp_appended("raw", compressed=True)),
+    "tetra_vtp_appended_base64_zlib": ("vtp", vtp_appended("base64", compressed=True)),
     "tetra_vtk_ascii": ("vtk", legacy()),
     "tetra_vtk_binary": ("vtk", legacy(binary=True)),
 }
@@ -138,8 +176,26 @@ broken = {
     "broken_vtk_not_polydata": ("vtk", b"# vtk DataFile Version 3.0\nimage\nASCII\nDATASET STRUCTURED_POINTS\n"
                                        b"DIMENSIONS 2 1 1\nSPACING 1 1 1\nORIGIN 0 0 0\n"),
 }
+# VTK 9.2: a block size of 0 divides by zero (SIGFPE); a block count past the
+# file's end, or blocks announcing more than their bytes can expand to, and
+# counts past the data are allocated unchecked.
+regressions = {
+    "vtp_zlib_block_size_zero": ("vtp", vtp_appended("raw", True, {1: 0})),
+    "vtp_zlib_block_count_past_end_of_file": ("vtp", vtp_appended("raw", True, {0: 0x3fffffff})),
+    "vtp_zlib_block_size_past_expansion": ("vtp", vtp_appended("raw", True, {1: 0x7fffffff, 2: 0})),
+    "vtp_number_of_points_past_data": ("vtp", vtp(connectivity, [3, 6, 9, 12], points=1000000000)),
+}
 for name, (ext, data) in sorted({**valid, **broken}.items()):
     write(CORPUS, name, ext, data)
+for name, (ext, data) in sorted(regressions.items()):
+    write(REGRESSIONS, name, ext, data)
 for name in ("vtkplyreader_crash_cut_in_vertices.ply", "vtkplyreader_crash_face_index_past_vertices.ply"):
     with open(os.path.join(FUZZ, "regressions", "FuzzPLYReader", name), "rb") as f:
         write(REGRESSIONS, os.path.splitext(name)[0], "ply", f.read())
+# The target's .vtp finding with its cut Points data made whole, so that its
+# offsets are what is refused.
+with open(os.path.join(REGRESSIONS, "vtp_offsets_unchecked_connectivity_size"), "rb") as f:
+    found = f.read()
+whole_points = base64.b64encode(struct.pack("<I", 48) + struct.pack("<12f", *(c for p in POINTS for c in p)))
+with open(os.path.join(REGRESSIONS, "vtp_offsets_unchecked_connectivity_size_whole_points"), "wb") as f:
+    f.write(found.replace(b"MAAAAPw=", whole_points))
