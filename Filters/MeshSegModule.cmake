@@ -30,12 +30,15 @@ list(TRANSFORM classes PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
 # filter glue (ports, options), progress and abort, the distributed (MPI)
 # execution; the PLY reader's header (VTK-free), value decoding (VTK-free)
 # and data; the read path's .vtp reader and its bound on what an XML data
-# array holds.
+# array holds; the read path's check of a legacy file's sizes, and its
+# reading of the file as vtkDataReader does.
 set(private_names
   vtkMeshSegCoreMesh
   vtkMeshSegDistributedMesh
   vtkMeshSegFilterSupport
   vtkMeshSegInputMapping
+  vtkMeshSegLegacyInput
+  vtkMeshSegLegacySizes
   vtkMeshSegOutputArrays
   vtkMeshSegPLYHeader
   vtkMeshSegPLYMesh

@@ -3,6 +3,7 @@
 
 #include "vtkMeshSegErrorObserver.h"
 #include "vtkMeshSegFileReader.h"
+#include "vtkMeshSegLegacySizes.h"
 #include "vtkMeshSegOFFReader.h"
 #include "vtkMeshSegPLYReader.h"
 #include "vtkMeshSegValidateMesh.h"
@@ -221,6 +222,11 @@ int vtkMeshSegMeshReader::RequestData(
     {
       return refuse(vtkErrorCode::FileFormatError,
         "'" + path + "' is a legacy VTK file but not polydata; extract its surface first");
+    }
+    const std::string problem = vtkMeshSegLegacySizes::Problem(path);
+    if (!problem.empty())
+    {
+      return refuse(vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + problem);
     }
   }
 

@@ -38,7 +38,11 @@
  *   the Points array must hold V values (T tuples of 3 components), but its
  *   data holds at most M", "piece P: the Polys offsets end at E, so the
  *   connectivity array must hold E values, but its data holds at most M" (see
- *   vtkMeshSegXMLPolyDataReader).
+ *   vtkMeshSegXMLPolyDataReader); for a legacy .vtk file a section
+ *   announcing more than the rest of the file holds (VTK 9.2 would allocate
+ *   for it), e.g. "POINTS N float needs V values, but the B bytes left in the
+ *   file hold at most M", or a file on which VTK 9.2 loops forever or crashes
+ *   (see vtkMeshSegLegacySizes).
  *
  * Under MPI the file is read once, by piece 0; the other pieces are empty.
  *

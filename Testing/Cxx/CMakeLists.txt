@@ -5,7 +5,8 @@ vtk_add_test_cxx(MeshSegFiltersCxxTests tests
   TestOFFReader.cxx,NO_VALID
   TestPLYReader.cxx,NO_VALID
   TestMeshReader.cxx,NO_VALID
-  TestMeshReaderSizes.cxx,NO_VALID
+  TestMeshReaderVTPSizes.cxx,NO_VALID
+  TestMeshReaderLegacySizes.cxx,NO_VALID
   TestGeometryFilters.cxx,NO_VALID
   TestSegmentationFilters.cxx,NO_VALID
   TestDistributedMesh.cxx,NO_VALID
@@ -29,7 +30,7 @@ target_include_directories(MeshSegFiltersCxxTests PRIVATE "${PROJECT_SOURCE_DIR}
 # TestDistributedMesh calls a private class of the module
 # (vtkMeshSegDistributedMesh.h, found through the module's include path).
 # The bundled meshes and scratch files are passed by path.
-foreach (_t IN ITEMS TestOFFReader TestMeshReader TestMeshReaderSizes TestSplitSegments TestGeometryFilters TestSegmentationFilters TestRealLikeMeshes TestConcurrentFilters TestOFFReaderRender TestCurvaturesRender TestGeodesicDistanceRender TestPointGuidedSegmentationRender TestSeedSelectionRender)
+foreach (_t IN ITEMS TestOFFReader TestMeshReader TestMeshReaderVTPSizes TestMeshReaderLegacySizes TestSplitSegments TestGeometryFilters TestSegmentationFilters TestRealLikeMeshes TestConcurrentFilters TestOFFReaderRender TestCurvaturesRender TestGeodesicDistanceRender TestPointGuidedSegmentationRender TestSeedSelectionRender)
   set_property(TEST "MeshSeg::FiltersCxx-${_t}" APPEND PROPERTY
     ENVIRONMENT "MESHSEG_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../Data;MESHSEG_TEMP_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary")
   if (_t MATCHES "Render$" AND MESHSEG_RENDER_ENV)

@@ -46,6 +46,14 @@ inline std::string TestFolder(const std::string& test)
   return folder;
 }
 
+/// `text` with its first `from` replaced by `to`.
+inline std::string Replaced(std::string text, const std::string& from, const std::string& to)
+{
+  const auto at = text.find(from);
+  CHECK(at != std::string::npos, "the file holds '" << from << "'");
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
 /// Writes `bytes` to `path`; the path.
 inline std::string WriteFile(const std::string& path, const std::string& bytes)
 {

@@ -4,11 +4,12 @@ regression inputs (regressions/FuzzMeshReader/). An input is one byte that
 chooses the extension (its value modulo 6 indexes off ply obj stl vtp vtk, as
 FuzzMeshReader.cxx decodes it) followed by the file. The corpus holds a
 valid tetrahedron in every format (both encodings where a format has two;
-.vtp also appended, raw or base64, and zlib-compressed) and a few broken
-files; the regressions written here are the two PLY files that crashed
-VTK's vtkPLYReader, the tool's PLY reader before vtkMeshSegPLYReader, and
-.vtp files for which VTK 9.2's vtkXMLPolyDataReader crashed or allocated
-for an announced size the data does not hold (the other files there are the
+.vtp also appended, raw or base64, and zlib-compressed; legacy .vtk also in
+version 5.1 and with attributes and metadata) and a few broken files; the
+regressions written here are the two PLY files that crashed VTK's
+vtkPLYReader, the tool's PLY reader before vtkMeshSegPLYReader, and .vtp and
+legacy .vtk files for which VTK 9.2's readers crashed, hung, or allocated
+for an announced size the file does not hold (the other files there are the
 target's own findings, copied in as found and left alone here). The files are committed; rerun after a change:
 
   python3 Testing/Fuzz/make_mesh_reader_corpus.py
@@ -144,6 +145,32 @@ def legacy(faces=FACES, binary=False):
             + b"".join(struct.pack(">4i", 3, *f) for f in faces) + b"\n")
 
 
+def legacy_attributes():
+    """The ascii tetrahedron with dataset field data, point scalars and a
+    lookup table, vectors with metadata, and cell colour scalars."""
+    return legacy() + ("CELL_DATA 4\nCOLOR_SCALARS rgb 3\n" + "1 0 0\n" * 4
+                       + "POINT_DATA 4\nSCALARS t float 1\nLOOKUP_TABLE lut\n0 1 2 3\nLOOKUP_TABLE lut 2\n"
+                       "0 0 0 1 1 1 1 1\nVECTORS v double\n" + "1 0 0\n" * 4
+                       + "\nMETADATA\nCOMPONENT_NAMES\nvx\nvy\nvz\nINFORMATION 2\n"
+                       "NAME L2_NORM_RANGE LOCATION vtkDataArray\nDATA 2 1 1\n"
+                       "NAME UNITS_LABEL LOCATION vtkDataArray\nDATA m\n\n"
+                       "FIELD FieldData 2\nnames 1 4 string\nfirst\nsecond%20name\nthird\n\nflags 1 4 bit\n0 1 1 0\n").encode()
+
+
+def legacy_51_binary():
+    """The binary tetrahedron in file version 5.1 (offsets and connectivity)."""
+    offsets = [0, 3, 6, 9, 12]
+    return (b"# vtk DataFile Version 5.1\ntetrahedron\nBINARY\nDATASET POLYDATA\nPOINTS 4 float\n"
+            + struct.pack(">12f", *(c for p in POINTS for c in p))
+            + b"\nPOLYGONS 5 12\nOFFSETS vtktypeint64\n" + struct.pack(">5q", *offsets)
+            + b"\nCONNECTIVITY vtktypeint64\n" + struct.pack(">12q", *connectivity) + b"\n")
+
+
+def legacy_broken(body, binary=False):
+    head = "# vtk DataFile Version 3.0\nt\n%s\nDATASET POLYDATA\n" % ("BINARY" if binary else "ASCII")
+    return head.encode() + body
+
+
 def write(folder, name, ext, data):
     os.makedirs(folder, exist_ok=True)
     with open(os.path.join(folder, name), "wb") as f:
@@ -165,6 +192,8 @@ valid = {
     "tetra_vtp_appended_base64_zlib": ("vtp", vtp_appended("base64", compressed=True)),
     "tetra_vtk_ascii": ("vtk", legacy()),
     "tetra_vtk_binary": ("vtk", legacy(binary=True)),
+    "tetra_vtk_attributes_ascii": ("vtk", legacy_attributes()),
+    "tetra_vtk_51_binary": ("vtk", legacy_51_binary()),
 }
 broken = {
     "broken_off_index": ("off", off(FACES[:3] + [(1, 2, 9)])),
@@ -178,8 +207,28 @@ broken = {
 }
 # VTK 9.2: a block size of 0 divides by zero (SIGFPE); a block count past the
 # file's end, or blocks announcing more than their bytes can expand to, and
-# counts past the data are allocated unchecked.
+# counts past the data are allocated unchecked. Legacy: sizes past the end
+# of the file are allocated unchecked; blanks after an array loop forever; a
+# dataset field it cannot read is deleted (SIGSEGV).
+POINTS_TEXT = b"POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\n"
+POLYGON_TEXT = b"POLYGONS 1 4\n3 0 1 2\n"
 regressions = {
+    "vtk_points_count_past_end_of_file": ("vtk", legacy_broken(b"POINTS 400000000 float\n0 0 0\n")),
+    "vtk_binary_polygons_size_past_end_of_file": ("vtk", legacy_broken(
+        b"POINTS 4 float\n" + struct.pack(">12f", *(c for p in POINTS for c in p)) + b"\nPOLYGONS 1 800000000\n"
+        + struct.pack(">4i", 3, 0, 1, 2) + b"\n", binary=True)),
+    "vtk_field_components_past_end_of_file": ("vtk", legacy_broken(
+        POINTS_TEXT + POLYGON_TEXT + b"POINT_DATA 4\nFIELD f 1\na 100000000 4 float\n1 2 3 4\n")),
+    "vtk_lookup_table_size_past_end_of_file": ("vtk", legacy_broken(
+        POINTS_TEXT + POLYGON_TEXT + b"POINT_DATA 4\nSCALARS s float\nLOOKUP_TABLE t\n1 2 3 4\n"
+        b"LOOKUP_TABLE t 1000000000\n1 1 1 1\n")),
+    "vtk_information_length_past_end_of_file": ("vtk", legacy_broken(
+        POINTS_TEXT + POLYGON_TEXT + b"POINT_DATA 4\nVECTORS v float\n1 2 3 4 5 6 7 8 9 10 11 12\nMETADATA\n"
+        b"INFORMATION 1\nNAME L2_NORM_RANGE LOCATION vtkDataArray\nDATA 2000000000 1 2\n\n")),
+    "vtk_blanks_after_points_hang": ("vtk", legacy_broken(
+        b"POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1" + b" " * 300 + b"\n" + POLYGON_TEXT)),
+    "vtk_dataset_field_unread_crash": ("vtk", legacy_broken(b"FIELD f 1\na 1 1 no_such_type\n1\n" + POINTS_TEXT
+                                                           + POLYGON_TEXT)),
     "vtp_zlib_block_size_zero": ("vtp", vtp_appended("raw", True, {1: 0})),
     "vtp_zlib_block_count_past_end_of_file": ("vtp", vtp_appended("raw", True, {0: 0x3fffffff})),
     "vtp_zlib_block_size_past_expansion": ("vtp", vtp_appended("raw", True, {1: 0x7fffffff, 2: 0})),

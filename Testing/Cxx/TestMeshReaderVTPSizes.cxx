@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Tests that the read path (vtkMeshSegMeshReader) refuses a file announcing
-// more than its data holds, with one error, before VTK 9.2 allocates for the
-// announced size. .vtp: the tetrahedron in every encoding vtkXMLPolyDataWriter
-// writes (ascii, inline base64, appended raw or base64, each plain or zlib)
-// reads whole, and is refused once it announces more points or polygons; a
-// raw compressed header cut, of 0-byte blocks, or announcing more than its
-// bytes expand to; offsets that decrease, are negative, or end past the
-// connectivity, or disagree with its NumberOfTuples; point, cell and field
-// data shorter than announced or of more components than the file has bytes.
+// Tests that the read path (vtkMeshSegMeshReader) refuses a .vtp file
+// announcing more than its data holds, with one error, before VTK 9.2
+// allocates for the announced size: the tetrahedron in every encoding
+// vtkXMLPolyDataWriter writes (ascii, inline base64, appended raw or base64,
+// each plain or zlib) reads whole, and is refused once it announces more
+// points, polygons or strings; a raw compressed header cut, of 0-byte blocks,
+// or announcing more than its bytes expand to; offsets that decrease, are
+// negative, or end past the connectivity, or disagree with its
+// NumberOfTuples; point, cell and field data shorter than announced or of
+// more components than the file has bytes.
 #include "MeshSegTestCheck.h"
 #include "MeshSegTestMeshReader.h"
 
@@ -27,15 +28,7 @@ using namespace MeshSegTestMeshReader;
 
 std::string Write(const std::string& name, const std::string& text)
 {
-  return WriteFile(TestFolder("TestMeshReaderSizes") + "/" + name, text);
-}
-
-/// `text` with its first `from` replaced by `to`.
-std::string Replaced(std::string text, const std::string& from, const std::string& to)
-{
-  const auto at = text.find(from);
-  CHECK(at != std::string::npos, "the file holds '" << from << "'");
-  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  return WriteFile(TestFolder("TestMeshReaderVTPSizes") + "/" + name, text);
 }
 
 struct Encoding
@@ -208,7 +201,7 @@ void CheckAttributes()
 }
 } // namespace
 
-int TestMeshReaderSizes(int, char*[])
+int TestMeshReaderVTPSizes(int, char*[])
 {
   CheckEncodings();
   CheckCompressionHeaders();

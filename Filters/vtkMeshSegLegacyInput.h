@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMeshSegLegacyInput
+ * @brief   Private to vtkMeshSegLegacySizes (not wrapped): a legacy VTK file
+ *          read as VTK 9.2's vtkDataReader reads it (words, numbers, lines),
+ *          and its data sections passed over without storing them, each
+ *          refused when it announces more than the rest of the file holds.
+ *
+ * Passing over data costs no memory: binary data is skipped by its exact
+ * byte size (a string by its length header), ascii data word by word (a
+ * string line by line), so a count is checked against what is there. A
+ * section's metadata (component names, information keys) is passed over as
+ * VTK reads it; a vector key's length is checked too. A method returns
+ * false when the file is refused (Problem) or when it stops making sense (an
+ * empty Problem): VTK then stops reading or fails by itself.
+ */
+#ifndef vtkMeshSegLegacyInput_h
+#define vtkMeshSegLegacyInput_h
+
+#include <cstdint>
+#include <istream>
+#include <string>
+
+class vtkMeshSegLegacyInput
+{
+public:
+  vtkMeshSegLegacyInput(std::istream& in, bool binary, std::uint64_t fileSize);
+
+  /// VTK's ReadString: the next word (at most 255 characters).
+  bool Word(std::string& word);
+  /// The next word in lower case.
+  bool LowerWord(std::string& word);
+  /// VTK's Read: the next number as `>>` parses it.
+  template <class T>
+  bool Number(T& value)
+  {
+    return static_cast<bool>(this->In >> value);
+  }
+  /// VTK's ReadLine: the rest of the line, without '\r'.
+  bool Line(std::string& line);
+
+  /// Whether the file's data is binary.
+  bool IsBinary() const { return this->Binary; }
+
+  /// Passes over the data of `tuples` tuples of `components` values of legacy
+  /// type `type` (as ReadArray reads them, with their metadata when
+  /// `metadata`). `what` names the section in Problem.
+  bool SkipArray(const std::string& what, long long tuples, long long components, const std::string& type,
+    bool metadata = true);
+
+  /// Refuses `what` announcing `count` `things` (components, arrays) when
+  /// they exceed the bytes left: VTK allocates for each before reading.
+  bool CheckCount(const std::string& what, long long count, const char* things);
+
+  /// Sets Problem; false.
+  bool Refuse(const std::string& problem);
+
+  /// Why the file is refused (empty if not).
+  std::string Problem;
+
+private:
+  std::uint64_t Left();
+  /// The most words the bytes left can hold.
+  std::uint64_t MostWords();
+  bool SkipWords(std::uint64_t count, const std::string& what);
+  bool SkipBytes(std::uint64_t count, const std::string& what);
+  bool SkipStrings(std::uint64_t count, const std::string& what);
+  bool SkipMetadata(const std::string& what, long long components);
+  bool SkipInformation(int keys);
+
+  std::istream& In;
+  bool Binary;
+  std::uint64_t FileSize;
+};
+
+#endif
