@@ -30,14 +30,15 @@ list(TRANSFORM classes PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
 # filter glue (ports, options), progress and abort, the distributed (MPI)
 # execution; the PLY reader's header (VTK-free), value decoding (VTK-free)
 # and data; the read path's .vtp reader and its bound on what an XML data
-# array holds; the read path's check of a legacy file's sizes, and its
-# reading of the file as vtkDataReader does.
+# array holds; the read path's check of a legacy file's sizes, its reading
+# of the file and of an array's metadata as vtkDataReader does.
 set(private_names
   vtkMeshSegCoreMesh
   vtkMeshSegDistributedMesh
   vtkMeshSegFilterSupport
   vtkMeshSegInputMapping
   vtkMeshSegLegacyInput
+  vtkMeshSegLegacyMetadata
   vtkMeshSegLegacySizes
   vtkMeshSegOutputArrays
   vtkMeshSegPLYHeader
@@ -53,7 +54,9 @@ list(TRANSFORM private_sources APPEND ".cxx")
 set(private_headers ${private_names})
 list(TRANSFORM private_headers PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
 list(TRANSFORM private_headers APPEND ".h")
-list(APPEND private_headers "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegPolygonCells.h") # header only
+list(APPEND private_headers # header only
+  "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegPolygonCells.h"
+  "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegWordScanner.h")
 
 vtk_module_add_module(MeshSeg::Filters
   CLASSES ${classes}

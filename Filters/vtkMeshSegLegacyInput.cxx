@@ -1,19 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegLegacyInput.h"
 
-#include "vtkInformationDoubleKey.h"
-#include "vtkInformationDoubleVectorKey.h"
-#include "vtkInformationIdTypeKey.h"
-#include "vtkInformationIntegerKey.h"
-#include "vtkInformationIntegerVectorKey.h"
-#include "vtkInformationKeyLookup.h"
-#include "vtkInformationStringKey.h"
-#include "vtkInformationStringVectorKey.h"
-#include "vtkInformationUnsignedLongKey.h"
+#include "vtkMeshSegLegacyMetadata.h"
+#include "vtkMeshSegWordScanner.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <limits>
 
@@ -32,12 +26,6 @@ std::string Lower(std::string text)
   std::transform(
     text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
-}
-
-/// The white space of `istream >>` in the C locale.
-bool IsBlank(char c)
-{
-  return c == ' ' || (c >= '\t' && c <= '\r');
 }
 
 bool StartsWith(const std::string& text, const char* prefix)
@@ -88,30 +76,6 @@ Storage StorageOf(const std::string& type, Count& bytes)
   return StartsWith(type, "variant") ? Storage::Variants : Storage::Unknown;
 }
 
-/// How ReadInformation reads the data of a key.
-enum class KeyData
-{
-  None,    ///< a key it cannot read: no data
-  Line,    ///< a scalar or a string: one DATA line
-  Numbers, ///< a double or integer vector: DATA, a length, the values
-  Lines    ///< a string vector: DATA and a length, then a line a string
-};
-
-KeyData KeyDataOf(vtkInformationKey* key)
-{
-  if (vtkInformationDoubleVectorKey::SafeDownCast(key) || vtkInformationIntegerVectorKey::SafeDownCast(key))
-  {
-    return KeyData::Numbers;
-  }
-  if (vtkInformationStringVectorKey::SafeDownCast(key))
-  {
-    return KeyData::Lines;
-  }
-  const bool line = vtkInformationDoubleKey::SafeDownCast(key) || vtkInformationIdTypeKey::SafeDownCast(key) ||
-    vtkInformationIntegerKey::SafeDownCast(key) || vtkInformationUnsignedLongKey::SafeDownCast(key) ||
-    vtkInformationStringKey::SafeDownCast(key);
-  return line ? KeyData::Line : KeyData::None;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -226,7 +190,123 @@ bool vtkMeshSegLegacyInput::SkipArray(
       }
       break;
   }
-  return passed && (!metadata || this->SkipMetadata(what, components));
+  return passed && (!metadata || vtkMeshSegLegacyMetadata::Skip(*this, what, components));
+}
+
+//------------------------------------------------------------------------------
+bool vtkMeshSegLegacyInput::SkipLegacyCells(const std::string& what, long long size)
+{
+  if (size < 0)
+  {
+    return this->Refuse(what + " announces a negative size");
+  }
+  // Before it reads them, VTK allocates the values; after, it trusts each
+  // cell's point count to find the next cell.
+  const Count values = static_cast<Count>(size);
+  std::string rest;
+  if (this->Binary)
+  {
+    std::getline(this->In, rest);
+    if (Multiply(values, 4) > this->Left())
+    {
+      return this->SkipBytes(Multiply(values, 4), what + " (" + std::to_string(size) + " ints)");
+    }
+  }
+  else if (values > this->MostWords())
+  {
+    return this->SkipWords(values, what);
+  }
+  auto badCell = [&](Count index, long long points) {
+    return this->Refuse(what + ": the cell at value " + std::to_string(index) + " announces " +
+      std::to_string(points) + " points, but " + std::to_string(values - index - 1) + " values follow it");
+  };
+  Count cellAt = 0;
+  if (this->Binary)
+  {
+    unsigned char block[1 << 16];
+    for (Count index = 0; index < values;)
+    {
+      const Count n = std::min<Count>((values - index) * 4, sizeof(block));
+      if (!this->In.read(reinterpret_cast<char*>(block), static_cast<std::streamsize>(n)))
+      {
+        return this->Refuse(what + " needs " + std::to_string(size) + " ints, but the file ends before");
+      }
+      for (Count b = 0; b < n; b += 4, ++index)
+      {
+        if (index == cellAt)
+        {
+          const std::int32_t points = static_cast<std::int32_t>((static_cast<std::uint32_t>(block[b]) << 24) |
+            (static_cast<std::uint32_t>(block[b + 1]) << 16) | (static_cast<std::uint32_t>(block[b + 2]) << 8) |
+            block[b + 3]);
+          if (points < 0 || static_cast<Count>(points) >= values - index)
+          {
+            return badCell(index, points);
+          }
+          cellAt = index + 1 + static_cast<Count>(points);
+        }
+      }
+    }
+    return true;
+  }
+  vtkMeshSegWordScanner scanner(this->In);
+  Count index = 0;
+  long long value = 0;
+  for (; index < values; ++index)
+  {
+    // An int that fails to read makes VTK fail by itself.
+    if (!scanner.Int(value))
+    {
+      scanner.Finish();
+      if (this->In.peek() == EOF)
+      {
+        this->Refuse(
+          what + " needs " + std::to_string(size) + " values, but the file ends after " + std::to_string(index));
+      }
+      return false;
+    }
+    if (index == cellAt)
+    {
+      if (value < 0 || static_cast<Count>(value) >= values - index)
+      {
+        scanner.Finish();
+        return badCell(index, value);
+      }
+      cellAt = index + 1 + static_cast<Count>(value);
+    }
+  }
+  scanner.Finish();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMeshSegLegacyInput::SkipLookupTable(const std::string& what, long long entries)
+{
+  if (entries < 0)
+  {
+    return this->Refuse(what + " announces a negative size");
+  }
+  const Count values = Multiply(static_cast<Count>(entries), 4);
+  std::string rest;
+  if (this->Binary)
+  {
+    std::getline(this->In, rest);
+    return this->SkipBytes(values, what + " (" + std::to_string(entries) + " entries of 4 bytes)");
+  }
+  if (values > this->MostWords())
+  {
+    return this->SkipWords(values, what);
+  }
+  // VTK leaks the table when a value fails to read: read them as it does.
+  float value = 0;
+  for (Count v = 0; v < values; ++v)
+  {
+    if (!(this->In >> value))
+    {
+      return this->Refuse(what + " needs " + std::to_string(values) + " numbers, but value " + std::to_string(v) +
+        (this->In.eof() ? " is past the end of the file" : " is not a number"));
+    }
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -250,27 +330,13 @@ bool vtkMeshSegLegacyInput::SkipWords(std::uint64_t count, const std::string& wh
     return this->Refuse(what + " needs " + std::to_string(count) + " values, but the " +
       std::to_string(this->Left()) + " bytes left in the file hold at most " + std::to_string(this->MostWords()));
   }
-  // Read in blocks, then back to just after the count-th word.
-  std::streamoff position = this->In.tellg();
-  char block[1 << 16];
+  vtkMeshSegWordScanner scanner(this->In);
   Count words = 0;
-  bool inWord = false;
-  bool done = count == 0;
-  while (!done && this->In.read(block, sizeof(block)).gcount() > 0)
+  while (words < count && scanner.Pass())
   {
-    const std::streamsize n = this->In.gcount();
-    std::streamsize i = 0;
-    for (; i < n && !done; ++i)
-    {
-      const bool blank = IsBlank(block[i]);
-      done = inWord && blank && words == count;
-      words += !inWord && !blank;
-      inWord = !blank;
-    }
-    position += done ? i - 1 : n;
+    ++words;
   }
-  this->In.clear();
-  this->In.seekg(position);
+  scanner.Finish();
   if (words < count)
   {
     return this->Refuse(
@@ -319,134 +385,6 @@ bool vtkMeshSegLegacyInput::SkipStrings(std::uint64_t count, const std::string& 
     if (!this->SkipBytes(length, what + " string " + std::to_string(s)))
     {
       return false;
-    }
-  }
-  return true;
-}
-
-//------------------------------------------------------------------------------
-bool vtkMeshSegLegacyInput::SkipMetadata(const std::string& what, long long components)
-{
-  // ReadArray first passes over blanks, a window of 256 bytes at a time, and
-  // re-reads the same window forever when it holds nothing but ' ' and '\r'.
-  std::streambuf* buffer = this->In.rdbuf();
-  int blanks = 0;
-  for (int c = buffer->sgetc(); c == ' ' || c == '\r' || c == '\n'; c = buffer->snextc())
-  {
-    blanks = c == '\n' ? 0 : blanks + 1;
-    if (blanks == 256)
-    {
-      return this->Refuse(
-        "a run of 256 blanks follows the data of " + what + ", on which VTK 9.2's legacy reader loops forever");
-    }
-  }
-  this->In.clear();
-  char peek[8];
-  const std::streamoff at = this->In.tellg();
-  const bool metadata = this->In.read(peek, 8) && Lower(std::string(peek, 8)) == "metadata";
-  this->In.clear();
-  this->In.seekg(at);
-  std::string line;
-  if (!metadata || !this->Line(line))
-  {
-    return true;
-  }
-  while (this->Line(line))
-  {
-    line = Lower(line);
-    if (line.empty())
-    {
-      break;
-    }
-    if (StartsWith(line, "component_names"))
-    {
-      for (long long i = 0; i < components; ++i)
-      {
-        if (!this->Line(line))
-        {
-          return this->Refuse("the METADATA of " + what + " ends before its " + std::to_string(components) +
-            " component names");
-        }
-      }
-    }
-    int keys = 0;
-    if (StartsWith(line, "information") && std::sscanf(line.c_str(), "information %d", &keys) == 1 &&
-      !this->SkipInformation(keys))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
-//------------------------------------------------------------------------------
-bool vtkMeshSegLegacyInput::SkipInformation(int keys)
-{
-  std::string line;
-  for (int k = 0; k < keys; ++k)
-  {
-    do
-    {
-      if (!this->Line(line))
-      {
-        return false;
-      }
-    } while (line.empty());
-    char name[256];
-    char location[256];
-    if (!StartsWith(line, "NAME ") || std::sscanf(line.c_str(), "NAME %255s LOCATION %255s", name, location) != 2)
-    {
-      continue;
-    }
-    const KeyData kind = KeyDataOf(vtkInformationKeyLookup::Find(name, location));
-    if (kind == KeyData::None)
-    {
-      continue;
-    }
-    if (kind == KeyData::Line)
-    {
-      if (!this->Line(line))
-      {
-        return false;
-      }
-      continue;
-    }
-    std::string data;
-    int length = 0;
-    if (!this->Word(data) || !StartsWith(data, "DATA") || !this->Number(length))
-    {
-      return false;
-    }
-    if (kind == KeyData::Lines)
-    {
-      this->Line(line);
-      for (int l = 0; l < length; ++l)
-      {
-        if (!this->Line(line))
-        {
-          return false;
-        }
-      }
-      continue;
-    }
-    // VTK reserves the values before it reads them (a negative length throws).
-    if (length < 0)
-    {
-      return this->Refuse("the information key " + std::string(name) + " announces a negative length");
-    }
-    if (static_cast<Count>(length) > this->MostWords())
-    {
-      return this->Refuse("the information key " + std::string(name) + " announces " + std::to_string(length) +
-        " values, but the " + std::to_string(this->Left()) + " bytes left in the file hold at most " +
-        std::to_string(this->MostWords()));
-    }
-    if (length > 0)
-    {
-      if (!this->SkipWords(static_cast<Count>(length), "the information key " + std::string(name)))
-      {
-        return false;
-      }
-      this->Line(line);
     }
   }
   return true;

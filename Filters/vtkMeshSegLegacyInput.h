@@ -9,8 +9,7 @@
  * Passing over data costs no memory: binary data is skipped by its exact
  * byte size (a string by its length header), ascii data word by word (a
  * string line by line), so a count is checked against what is there. A
- * section's metadata (component names, information keys) is passed over as
- * VTK reads it; a vector key's length is checked too. A method returns
+ * section's metadata is passed over by vtkMeshSegLegacyMetadata. A method returns
  * false when the file is refused (Problem) or when it stops making sense (an
  * empty Problem): VTK then stops reading or fails by itself.
  */
@@ -48,6 +47,16 @@ public:
   bool SkipArray(const std::string& what, long long tuples, long long components, const std::string& type,
     bool metadata = true);
 
+  /// Passes over the `size` ints of cells in the layout of file versions
+  /// before 5 (a point count, then the points, a cell), refusing a count
+  /// that runs past the values or is negative.
+  bool SkipLegacyCells(const std::string& what, long long size);
+
+  /// Passes over a lookup table of `entries` entries of 4 values (bytes, or
+  /// ascii numbers, each read as VTK reads it: it leaks the table when one
+  /// fails).
+  bool SkipLookupTable(const std::string& what, long long entries);
+
   /// Refuses `what` announcing `count` `things` (components, arrays) when
   /// they exceed the bytes left: VTK allocates for each before reading.
   bool CheckCount(const std::string& what, long long count, const char* things);
@@ -58,15 +67,17 @@ public:
   /// Why the file is refused (empty if not).
   std::string Problem;
 
-private:
+  /// The bytes from the stream's position to the end of the file.
   std::uint64_t Left();
   /// The most words the bytes left can hold.
   std::uint64_t MostWords();
+  /// The stream itself.
+  std::istream& Stream() { return this->In; }
+
+private:
   bool SkipWords(std::uint64_t count, const std::string& what);
   bool SkipBytes(std::uint64_t count, const std::string& what);
   bool SkipStrings(std::uint64_t count, const std::string& what);
-  bool SkipMetadata(const std::string& what, long long components);
-  bool SkipInformation(int keys);
 
   std::istream& In;
   bool Binary;

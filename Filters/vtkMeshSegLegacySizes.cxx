@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <locale>
 
 namespace vtkMeshSegLegacySizes
 {
@@ -126,8 +127,7 @@ private:
     const std::string what = keyword + " " + std::to_string(first) + " " + std::to_string(second);
     if (this->MajorVersion < 5)
     {
-      // The cells' sizes and point ids: ints, without metadata.
-      return this->Input.SkipArray(what, second, 1, "int", false);
+      return this->Input.SkipLegacyCells(what, second);
     }
     if (first < 1)
     {
@@ -206,10 +206,8 @@ private:
       }
       if (StartsWith(word, "lookup_table"))
       {
-        // Four bytes (binary) or four numbers (ascii) an entry, no metadata.
         if (!this->Input.Word(name) || !this->Input.Number(components) ||
-          !this->Input.SkipArray("LOOKUP_TABLE " + name, components, 4,
-            this->Input.IsBinary() ? "unsigned_char" : "float", false))
+          !this->Input.SkipLookupTable("LOOKUP_TABLE " + name, components))
         {
           return false;
         }
@@ -326,6 +324,7 @@ Walk Check(const std::string& path)
   {
     return walk;
   }
+  file.imbue(std::locale::classic());
   vtkMeshSegLegacyInput input(file, StartsWith(type, "binary"), size);
   walk.Complete = Sections(input, major).DataSet();
   walk.Problem = input.Problem;

@@ -2,7 +2,9 @@
 // Tests that the read path (vtkMeshSegMeshReader) refuses a legacy .vtk file
 // whose sections announce more than the rest of the file holds, with one
 // error, before VTK 9.2's vtkPolyDataReader allocates for them, and the files
-// on which that reader loops forever or crashes. A tetrahedron with every
+// on which that reader loops forever or crashes (blanks after an array, a
+// dataset field it cannot read, cells whose point counts run past their
+// values, a lookup table whose values fail to read, which it leaks). A tetrahedron with every
 // kind of attribute vtkPolyDataWriter writes (scalars with a lookup table,
 // vectors with component names and information keys, normals, texture
 // coordinates, tensors, global and pedigree ids, colour scalars, bit, string
@@ -133,18 +135,19 @@ const std::string Header = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDA
 const std::string Points = "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\n";
 const std::string Polygons = "POLYGONS 1 4\n3 0 1 2\n";
 
-/// Vectors of the 4 points with an information key of `length` values.
-std::string WithInformation(const std::string& length)
+/// Vectors of the 4 points with a vector information key whose DATA line
+/// goes on with `data`, and a string key.
+std::string WithInformation(const std::string& data)
 {
   return Header + Points + Polygons +
-    "POINT_DATA 4\nVECTORS v float\n1 2 3 4 5 6 7 8 9 10 11 12\nMETADATA\nINFORMATION 1\n"
+    "POINT_DATA 4\nVECTORS v float\n1 2 3 4 5 6 7 8 9 10 11 12\nMETADATA\nINFORMATION 2\n"
     "NAME L2_NORM_RANGE LOCATION vtkDataArray\nDATA " +
-    length + " 1 2\n\n";
+    data + "\nNAME UNITS_LABEL LOCATION vtkDataArray\nDATA m\n\n";
 }
 
 void CheckAscii()
 {
-  CheckTetrahedron(Write("information-2.vtk", Replaced(WithInformation("2"), Polygons,
+  CheckTetrahedron(Write("information-2.vtk", Replaced(WithInformation("2 1 2"), Polygons,
     "POLYGONS 4 16\n" + std::string(LegacyFaces))));
   const struct
   {
@@ -157,6 +160,14 @@ void CheckAscii()
     { "points-negative.vtk", Header + "POINTS -4 float\n0 0 0\n", "POINTS -4 float announces a negative size" },
     { "polygons.vtk", Header + Points + "POLYGONS 2000000000 8000000000\n3 0 1 2\n",
       "POLYGONS 2000000000 8000000000 needs 8000000000 values, but the" },
+    // VTK 9.2 reads past the cells' values (SIGSEGV) for a point count past
+    // them; a negative one is refused as well (ints read as `>> int` does).
+    { "cell-points.vtk", Header + Points + "POLYGONS 1 4\n900000 0 1 2\n",
+      "POLYGONS 1 4: the cell at value 0 announces 900000 points, but 3 values follow it" },
+    { "cell-points-negative.vtk", Header + Points + "POLYGONS 2 8\n3 0 1 2\n-1 0 1 3\n",
+      "POLYGONS 2 8: the cell at value 4 announces -1 points, but 3 values follow it" },
+    { "cell-points-dense.vtk", Header + Points + "POLYGONS 1 4\n1 0-900 0\n",
+      "POLYGONS 1 4: the cell at value 2 announces -900 points, but 1 values follow it" },
     { "offsets.vtk",
       "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\n" + Points +
         "POLYGONS 200000000 3\nOFFSETS vtktypeint64\n0 3\nCONNECTIVITY vtktypeint64\n0 1 2\n",
@@ -172,10 +183,19 @@ void CheckAscii()
       Header + Points + Polygons +
         "POINT_DATA 4\nSCALARS s float\nLOOKUP_TABLE t\n1 2 3 4\nLOOKUP_TABLE t 1000000000\n1 1 1 1\n",
       "LOOKUP_TABLE t needs 4000000000 values, but the" },
-    { "information.vtk", WithInformation("2000000000"),
-      "the information key L2_NORM_RANGE announces 2000000000 values, but the" },
-    { "information-negative.vtk", WithInformation("-1"),
-      "the information key L2_NORM_RANGE announces a negative length" },
+    // VTK 9.2 leaks this table.
+    { "lookup-table-value.vtk",
+      Header + Points + Polygons + "POINT_DATA 4\nSCALARS s float\nLOOKUP_TABLE t\n1 2 3 4\nLOOKUP_TABLE t 2\n"
+                                   "0 0 0 1 1 1 1 ME 1 2 3 4\n",
+      "LOOKUP_TABLE t needs 8 numbers, but value 7 is not a number" },
+    { "information.vtk", WithInformation("2000000000 1 2"),
+      "the information key L2_NORM_RANGE of POINT_DATA VECTORS v announces 2000000000 values, but the" },
+    { "information-negative.vtk", WithInformation("-1 1 2"),
+      "the information key L2_NORM_RANGE of POINT_DATA VECTORS v announces a negative length" },
+    // VTK 9.2 loops forever on a key value that fails to read before the last key.
+    { "information-value.vtk", WithInformation("2 ] 1"),
+      "a value of the information keys of POINT_DATA VECTORS v fails to read, after which VTK 9.2's legacy "
+      "reader loops forever" },
     // VTK 9.2 loops forever on these blanks, and crashes on this field.
     { "blanks.vtk", Header + Replaced(Points, "0 0 1\n", "0 0 1" + std::string(300, ' ') + "\n") + Polygons,
       "a run of 256 blanks follows the data of POINTS 4 float, on which VTK 9.2's legacy reader loops forever" },
@@ -221,9 +241,13 @@ void CheckBinary()
   CheckRefused(Write("binary-points.vtk", header + "POINTS 400000000 float\n" + points + "\n" + polygons + "\n"),
     "POINTS 400000000 float (1200000000 values of float) needs 4800000000 bytes, but the file has",
     vtkErrorCode::FileFormatError);
+  CheckRefused(Write("binary-cell-points.vtk", good.substr(0, good.size() - 17) + BigEndian(0x7fffffff) +
+                   polygons.substr(17) + "\n"),
+    "POLYGONS 1 4: the cell at value 0 announces 2147483647 points, but 3 values follow it",
+    vtkErrorCode::FileFormatError);
   CheckRefused(Write("binary-polygons.vtk", header + "POINTS 4 float\n" + points + "\nPOLYGONS 1 200000000\n" +
                    polygons.substr(13) + "\n"),
-    "POLYGONS 1 200000000 (200000000 values of int) needs 800000000 bytes, but the file has",
+    "POLYGONS 1 200000000 (200000000 ints) needs 800000000 bytes, but the file has",
     vtkErrorCode::FileFormatError);
 }
 } // namespace
