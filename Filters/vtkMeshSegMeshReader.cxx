@@ -10,13 +10,13 @@
 #include "vtkMeshSegXMLPolyDataReader.h"
 
 #include "vtkErrorCode.h"
-#include "vtkGenericDataObjectReader.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
 
@@ -112,7 +112,7 @@ vtkSmartPointer<vtkAlgorithm> ReaderFor(const std::string& ext, const std::strin
   }
   if (ext == "vtk")
   {
-    return NewReader<vtkGenericDataObjectReader>(path);
+    return NewReader<vtkPolyDataReader>(path);
   }
   return nullptr;
 }
@@ -209,7 +209,7 @@ int vtkMeshSegMeshReader::RequestData(
       return refuse(vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + problem);
     }
   }
-  if (auto* legacy = vtkGenericDataObjectReader::SafeDownCast(reader))
+  if (auto* legacy = vtkPolyDataReader::SafeDownCast(reader))
   {
     vtkMeshSegErrorObserver error(legacy);
     const bool polyData = legacy->IsFilePolyData() != 0;

@@ -7,7 +7,7 @@
  * The extension of FileName (any case) chooses the reader: `.off`
  * vtkMeshSegOFFReader, `.ply` vtkMeshSegPLYReader, `.obj` vtkOBJReader,
  * `.stl` vtkSTLReader, `.vtp` vtkXMLPolyDataReader, `.vtk`
- * vtkGenericDataObjectReader (legacy files holding polydata only). What the
+ * vtkPolyDataReader (legacy files holding polydata only). What the
  * reader returns then goes through vtkMeshSegValidateMesh (finite points,
  * cells of the right sizes, point ids in range, a tuple per point or cell in
  * every array). This is the read path of the meshseg tool and of

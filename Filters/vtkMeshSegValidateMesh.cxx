@@ -109,7 +109,7 @@ std::string CheckAttributes(vtkFieldData* data, const char* kind, vtkIdType expe
   for (int a = 0; a < data->GetNumberOfArrays(); ++a)
   {
     vtkAbstractArray* array = data->GetAbstractArray(a);
-    if (array && array->GetNumberOfTuples() < expected)
+    if (array && array->GetNumberOfTuples() != expected)
     {
       std::ostringstream os;
       os << "the " << kind << " array '" << (array->GetName() ? array->GetName() : "(unnamed)") << "' has "

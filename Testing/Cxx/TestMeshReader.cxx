@@ -117,6 +117,11 @@ int TestMeshReader(int, char*[])
   CheckRefused(Write("index.vtk", Legacy + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 7\n"),
     "cannot read '" + folder + "/index.vtk': Invalid mesh: polygon 3: point id 7 is outside 0..3",
     vtkErrorCode::FileFormatError);
+  // vtkPolyDataReader's own errors: vtkGenericDataObjectReader, the .vtk
+  // reader before, only printed those of the reader inside it.
+  CheckRefused(Write("attribute.vtk", Legacy + LegacyFaces + "POINT_DATA 4\nBOGUS b float\n1 2 3 4\n"),
+    "cannot read '" + folder + "/attribute.vtk': Unsupported point attribute type: bogus",
+    vtkErrorCode::FileFormatError);
   CheckRefused(Write("image.vtk",
                  "# vtk DataFile Version 3.0\nimage\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 1 1\n"
                  "SPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 2\nSCALARS s float 1\nLOOKUP_TABLE default\n0 1\n"),

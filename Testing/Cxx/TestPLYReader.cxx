@@ -486,6 +486,9 @@ void TestValidateMesh()
   shortArray->GetPointData()->AddArray(values);
   CHECK(!validate(shortArray, message) && message.find("'quality' has 2 tuples for 4 points") != std::string::npos,
     "validate: a point array too short: " << message);
+  values->SetNumberOfTuples(5);
+  CHECK(!validate(shortArray, message) && message.find("'quality' has 5 tuples for 4 points") != std::string::npos,
+    "validate: a point array too long: " << message);
 }
 }
 
