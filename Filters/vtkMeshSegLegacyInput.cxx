@@ -87,6 +87,13 @@ vtkMeshSegLegacyInput::vtkMeshSegLegacyInput(std::istream& in, bool binary, std:
 }
 
 //------------------------------------------------------------------------------
+bool vtkMeshSegLegacyInput::IsKnownType(const std::string& type)
+{
+  Count bytes = 0;
+  return StorageOf(Lower(type), bytes) != Storage::Unknown;
+}
+
+//------------------------------------------------------------------------------
 bool vtkMeshSegLegacyInput::Word(std::string& word)
 {
   return static_cast<bool>(this->In >> std::setw(255) >> word);

@@ -38,6 +38,9 @@ public:
   /// VTK's ReadLine: the rest of the line, without '\r'.
   bool Line(std::string& line);
 
+  /// Whether ReadArray knows legacy type `type` (any case).
+  static bool IsKnownType(const std::string& type);
+
   /// Whether the file's data is binary.
   bool IsBinary() const { return this->Binary; }
 

@@ -81,8 +81,11 @@ public:
       }
       else if (StartsWith(word, "points"))
       {
+        // Past points of a type it does not know, VTK reads on: their data
+        // as keywords.
         if (!this->Input.Number(points) || !this->Input.Word(type) ||
-          !this->Input.SkipArray("POINTS " + std::to_string(points) + " " + type, points, 3, type))
+          (vtkMeshSegLegacyInput::IsKnownType(type) &&
+            !this->Input.SkipArray("POINTS " + std::to_string(points) + " " + type, points, 3, type)))
         {
           return false;
         }
@@ -112,7 +115,7 @@ private:
     {
       return false;
     }
-    return this->Attributes(count, point);
+    return this->Attributes(count, point, 1);
   }
 
   bool Cells(const std::string& kind)
@@ -177,94 +180,96 @@ private:
     return true;
   }
 
-  /// The attributes of `count` points (or cells) and what follows them.
-  bool Attributes(long long count, bool point)
+  /// The attributes of `count` points (or cells), as ReadPointData (or
+  /// ReadCellData) reads them: up to the end of the file, or up to an
+  /// attribute it cannot read, which ends this level. CELL_DATA among point
+  /// attributes (POINT_DATA among cell ones) is read a level deeper, and this
+  /// level goes on after it, whatever became of it.
+  bool Attributes(long long count, bool point, int depth)
   {
+    // VTK goes a call deeper for each level; its stack overflows after
+    // thousands, where files written by VTK have two.
+    if (depth > 256)
+    {
+      return this->Input.Refuse("the file switches between POINT_DATA and CELL_DATA more than 256 times, and VTK "
+                                "9.2's vtkPolyDataReader reads each switch a call deeper, until its stack overflows");
+    }
     std::string word;
     while (this->Input.LowerWord(word))
     {
-      std::string name;
-      std::string type;
-      int components = 0;
-      const std::string data = point ? "POINT_DATA " : "CELL_DATA ";
-      if (StartsWith(word, "point_data") || StartsWith(word, "cell_data"))
+      long long inner = 0;
+      if (!StartsWith(word, point ? "cell_data" : "point_data"))
       {
-        point = StartsWith(word, "point_data");
-        if (!this->Input.Number(count))
+        if (!this->Attribute(word, count, point))
         {
-          return false;
-        }
-        continue;
-      }
-      if (StartsWith(word, "field"))
-      {
-        if (!this->Field())
-        {
-          return false;
-        }
-        continue;
-      }
-      if (StartsWith(word, "lookup_table"))
-      {
-        if (!this->Input.Word(name) || !this->Input.Number(components) ||
-          !this->Input.SkipLookupTable("LOOKUP_TABLE " + name, components))
-        {
-          return false;
-        }
-        continue;
-      }
-      if (!this->Input.Word(name))
-      {
-        return false;
-      }
-      const std::string what = data + Upper(word) + " " + name;
-      if (StartsWith(word, "scalars"))
-      {
-        if (!this->Scalars(what, count))
-        {
-          return false;
-        }
-        continue;
-      }
-      if (StartsWith(word, "color_scalars"))
-      {
-        if (!this->Input.Number(components) ||
-          !this->Input.SkipArray(what, count, components, this->Input.IsBinary() ? "unsigned_char" : "float"))
-        {
-          return false;
-        }
-        continue;
-      }
-      if (StartsWith(word, "texture_coordinates"))
-      {
-        if (!this->Input.Number(components) || components < 1 || components > 3)
-        {
+          this->Understood = false;
           return false;
         }
       }
-      else if (StartsWith(word, "vectors") || StartsWith(word, "normals"))
-      {
-        components = 3;
-      }
-      else if (StartsWith(word, "tensors"))
-      {
-        components = StartsWith(word, "tensors6") ? 6 : 9;
-      }
-      else if (StartsWith(word, "global_ids") || StartsWith(word, "pedigree_ids") ||
-        (point && StartsWith(word, "edge_flags")))
-      {
-        components = 1;
-      }
-      else
-      {
-        return false;
-      }
-      if (!this->Input.Word(type) || !this->Input.SkipArray(what, count, components, type))
+      else if (!this->Input.Number(inner) ||
+        (!this->Attributes(inner, !point, depth + 1) && !this->Input.Problem.empty()))
       {
         return false;
       }
     }
     return true;
+  }
+
+  /// The attribute of keyword `word` of `count` points (or cells).
+  bool Attribute(const std::string& word, long long count, bool point)
+  {
+    std::string name;
+    int components = 0;
+    if (StartsWith(word, "field"))
+    {
+      return this->Field();
+    }
+    if (StartsWith(word, "lookup_table"))
+    {
+      return this->Input.Word(name) && this->Input.Number(components) &&
+        this->Input.SkipLookupTable("LOOKUP_TABLE " + name, components);
+    }
+    // Known keywords only: VTK reads nothing after one it does not know.
+    const bool scalars = StartsWith(word, "scalars");
+    const bool colours = StartsWith(word, "color_scalars");
+    const bool coordinates = StartsWith(word, "texture_coordinates");
+    if (StartsWith(word, "vectors") || StartsWith(word, "normals"))
+    {
+      components = 3;
+    }
+    else if (StartsWith(word, "tensors"))
+    {
+      components = StartsWith(word, "tensors6") ? 6 : 9;
+    }
+    else if (StartsWith(word, "global_ids") || StartsWith(word, "pedigree_ids") ||
+      (point && StartsWith(word, "edge_flags")))
+    {
+      components = 1;
+    }
+    else if (!scalars && !colours && !coordinates)
+    {
+      return false;
+    }
+    if (!this->Input.Word(name))
+    {
+      return false;
+    }
+    const std::string what = (point ? "POINT_DATA " : "CELL_DATA ") + Upper(word) + " " + name;
+    if (scalars)
+    {
+      return this->Scalars(what, count);
+    }
+    if (colours)
+    {
+      return this->Input.Number(components) &&
+        this->Input.SkipArray(what, count, components, this->Input.IsBinary() ? "unsigned_char" : "float");
+    }
+    if (coordinates && (!this->Input.Number(components) || components < 1 || components > 3))
+    {
+      return false;
+    }
+    std::string type;
+    return this->Input.Word(type) && this->Input.SkipArray(what, count, components, type);
   }
 
   /// SCALARS NAME TYPE [COMPONENTS] LOOKUP_TABLE TABLE and its data.
@@ -291,6 +296,11 @@ private:
       this->Input.SkipArray(what, count, components, type);
   }
 
+public:
+  /// Whether every level of attributes read to its end.
+  bool Understood = true;
+
+private:
   vtkMeshSegLegacyInput& Input;
   int MajorVersion;
 };
@@ -326,7 +336,8 @@ Walk Check(const std::string& path)
   }
   file.imbue(std::locale::classic());
   vtkMeshSegLegacyInput input(file, StartsWith(type, "binary"), size);
-  walk.Complete = Sections(input, major).DataSet();
+  Sections sections(input, major);
+  walk.Complete = sections.DataSet() && sections.Understood;
   walk.Problem = input.Problem;
   return walk;
 }

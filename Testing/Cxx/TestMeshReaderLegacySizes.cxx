@@ -201,6 +201,23 @@ void CheckAscii()
       "a run of 256 blanks follows the data of POINTS 4 float, on which VTK 9.2's legacy reader loops forever" },
     { "field-unread.vtk", Header + "FIELD f 1\na 1 1 no_such_type\n1\n" + Points + Polygons,
       "its dataset's FIELD cannot be read, and VTK 9.2's vtkPolyDataReader crashes on such a field" },
+    // VTK 9.2 reads on past points of an unknown type, and past attributes
+    // it cannot read in a deeper POINT_DATA or CELL_DATA; it recurses into
+    // each switch between them until its stack overflows.
+    { "points-unknown-type.vtk", Header + "POINTS 4 no_such_type\nPOLYGONS 1 4\n900000 0 1 2\n",
+      "POLYGONS 1 4: the cell at value 0 announces 900000 points, but 3 values follow it" },
+    { "attributes-after-unknown.vtk",
+      Header + Points + Polygons + "CELL_DATA 1\nPOINT_DATA 4\nBOGUS\nLOOKUP_TABLE t 2\n0 0 0 1 1 1 1 ME\n",
+      "LOOKUP_TABLE t needs 8 numbers, but value 7 is not a number" },
+    { "switches.vtk", Header + Points + Polygons + [] {
+        std::string switches;
+        for (int s = 0; s < 300; ++s)
+        {
+          switches += "CELL_DATA 1\nPOINT_DATA 4\n";
+        }
+        return switches;
+      }(),
+      "the file switches between POINT_DATA and CELL_DATA more than 256 times" },
   };
   for (const auto& file : refused)
   {
