@@ -55,6 +55,7 @@ set(private_headers ${private_names})
 list(TRANSFORM private_headers PREPEND "${MESHSEG_MODULE_SOURCE_DIR}/")
 list(TRANSFORM private_headers APPEND ".h")
 list(APPEND private_headers # header only
+  "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegLegacyTypes.h"
   "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegPolygonCells.h"
   "${MESHSEG_MODULE_SOURCE_DIR}/vtkMeshSegWordScanner.h")
 

@@ -2,6 +2,7 @@
 #include "vtkMeshSegLegacyInput.h"
 
 #include "vtkMeshSegLegacyMetadata.h"
+#include "vtkMeshSegLegacyTypes.h"
 #include "vtkMeshSegWordScanner.h"
 
 #include <algorithm>
@@ -33,49 +34,46 @@ bool StartsWith(const std::string& text, const char* prefix)
   return text.compare(0, std::char_traits<char>::length(prefix), prefix) == 0;
 }
 
-/// How ReadArray stores a value of a legacy type, in the order it matches
-/// the type's name.
-enum class Storage
+/// Reads `count` ascii values as `>> T` does; how many read.
+template <class T>
+Count ReadValues(std::istream& in, Count count)
 {
-  Bits,
-  Fixed,
-  Strings,
-  Variants,
-  Unknown
-};
-
-Storage StorageOf(const std::string& type, Count& bytes)
-{
-  struct Fixed
+  T value;
+  Count read = 0;
+  while (read < count && in >> value)
   {
-    const char* Prefix;
-    bool Exact;
-    Count Bytes;
-  };
-  // vtkidtype is written as int; long is the platform's.
-  static const Fixed fixed[] = { { "char", true, 1 }, { "signed_char", true, 1 }, { "unsigned_char", false, 1 },
-    { "short", false, 2 }, { "unsigned_short", false, 2 }, { "vtkidtype", false, 4 }, { "int", false, 4 },
-    { "unsigned_int", false, 4 }, { "long", false, sizeof(long) }, { "unsigned_long", false, sizeof(long) },
-    { "vtktypeint64", false, 8 }, { "vtktypeuint64", false, 8 }, { "float", false, 4 }, { "double", false, 8 } };
-  if (StartsWith(type, "bit"))
-  {
-    return Storage::Bits;
+    ++read;
   }
-  for (const Fixed& f : fixed)
-  {
-    if (f.Exact ? type == f.Prefix : StartsWith(type, f.Prefix))
-    {
-      bytes = f.Bytes;
-      return Storage::Fixed;
-    }
-  }
-  if (StartsWith(type, "string") || StartsWith(type, "utf8_string"))
-  {
-    return Storage::Strings;
-  }
-  return StartsWith(type, "variant") ? Storage::Variants : Storage::Unknown;
+  return read;
 }
 
+Count ReadAsciiValues(std::istream& in, Count count, vtkMeshSegLegacyTypes::Ascii type)
+{
+  using Ascii = vtkMeshSegLegacyTypes::Ascii;
+  switch (type)
+  {
+    case Ascii::Short:
+      return ReadValues<short>(in, count);
+    case Ascii::UnsignedShort:
+      return ReadValues<unsigned short>(in, count);
+    case Ascii::UnsignedInt:
+      return ReadValues<unsigned int>(in, count);
+    case Ascii::Long:
+      return ReadValues<long>(in, count);
+    case Ascii::UnsignedLong:
+      return ReadValues<unsigned long>(in, count);
+    case Ascii::LongLong:
+      return ReadValues<long long>(in, count);
+    case Ascii::UnsignedLongLong:
+      return ReadValues<unsigned long long>(in, count);
+    case Ascii::Float:
+      return ReadValues<float>(in, count);
+    case Ascii::Double:
+      return ReadValues<double>(in, count);
+    default:
+      return ReadValues<int>(in, count);
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -89,8 +87,7 @@ vtkMeshSegLegacyInput::vtkMeshSegLegacyInput(std::istream& in, bool binary, std:
 //------------------------------------------------------------------------------
 bool vtkMeshSegLegacyInput::IsKnownType(const std::string& type)
 {
-  Count bytes = 0;
-  return StorageOf(Lower(type), bytes) != Storage::Unknown;
+  return vtkMeshSegLegacyTypes::Of(Lower(type)).Kind != vtkMeshSegLegacyTypes::Storage::Unknown;
 }
 
 //------------------------------------------------------------------------------
@@ -169,11 +166,11 @@ bool vtkMeshSegLegacyInput::SkipArray(
     return false;
   }
   const Count values = Multiply(static_cast<Count>(tuples), static_cast<Count>(components));
-  Count bytes = 0;
-  const Storage storage = StorageOf(Lower(type), bytes);
+  using Storage = vtkMeshSegLegacyTypes::Storage;
+  const vtkMeshSegLegacyTypes::Type kind = vtkMeshSegLegacyTypes::Of(Lower(type));
   bool passed = true;
   std::string rest;
-  switch (storage)
+  switch (kind.Kind)
   {
     case Storage::Unknown:
       return false;
@@ -181,19 +178,19 @@ bool vtkMeshSegLegacyInput::SkipArray(
       passed = this->SkipStrings(values, what);
       break;
     case Storage::Variants:
-      passed = this->SkipWords(Multiply(values, 2), what);
+      passed = this->SkipVariants(values, what);
       break;
     case Storage::Bits:
     case Storage::Fixed:
       if (values > 0 && this->Binary)
       {
         std::getline(this->In, rest);
-        passed = this->SkipBytes(storage == Storage::Bits ? values / 8 + (values % 8 != 0) : Multiply(values, bytes),
+        passed = this->SkipBytes(kind.Kind == Storage::Bits ? values / 8 + (values % 8 != 0) : Multiply(values, kind.Bytes),
           what + " (" + std::to_string(values) + " values of " + type + ")");
       }
       else if (values > 0)
       {
-        passed = this->SkipWords(values, what);
+        passed = this->ReadAscii(values, kind.Read, what);
       }
       break;
   }
@@ -219,9 +216,9 @@ bool vtkMeshSegLegacyInput::SkipLegacyCells(const std::string& what, long long s
       return this->SkipBytes(Multiply(values, 4), what + " (" + std::to_string(size) + " ints)");
     }
   }
-  else if (values > this->MostWords())
+  else if (!this->CheckWords(values, what))
   {
-    return this->SkipWords(values, what);
+    return false;
   }
   auto badCell = [&](Count index, long long points) {
     return this->Refuse(what + ": the cell at value " + std::to_string(index) + " announces " +
@@ -299,9 +296,9 @@ bool vtkMeshSegLegacyInput::SkipLookupTable(const std::string& what, long long e
     std::getline(this->In, rest);
     return this->SkipBytes(values, what + " (" + std::to_string(entries) + " entries of 4 bytes)");
   }
-  if (values > this->MostWords())
+  if (!this->CheckWords(values, what))
   {
-    return this->SkipWords(values, what);
+    return false;
   }
   // VTK leaks the table when a value fails to read: read them as it does.
   float value = 0;
@@ -330,24 +327,57 @@ bool vtkMeshSegLegacyInput::SkipBytes(std::uint64_t count, const std::string& wh
 }
 
 //------------------------------------------------------------------------------
-bool vtkMeshSegLegacyInput::SkipWords(std::uint64_t count, const std::string& what)
+bool vtkMeshSegLegacyInput::CheckWords(std::uint64_t count, const std::string& what)
 {
   if (count > this->MostWords())
   {
     return this->Refuse(what + " needs " + std::to_string(count) + " values, but the " +
       std::to_string(this->Left()) + " bytes left in the file hold at most " + std::to_string(this->MostWords()));
   }
-  vtkMeshSegWordScanner scanner(this->In);
-  Count words = 0;
-  while (words < count && scanner.Pass())
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMeshSegLegacyInput::ReadAscii(std::uint64_t count, vtkMeshSegLegacyTypes::Ascii type, const std::string& what)
+{
+  // Read as VTK reads them. One it fails to read is refused: there VTK stops
+  // the array, its other values left as allocated, and reads on from that
+  // value as keywords.
+  if (!this->CheckWords(count, what))
   {
-    ++words;
+    return false;
   }
-  scanner.Finish();
-  if (words < count)
+  const Count read = ReadAsciiValues(this->In, count, type);
+  if (read < count)
   {
-    return this->Refuse(
-      what + " needs " + std::to_string(count) + " values, but the file ends after " + std::to_string(words));
+    const bool end = this->In.eof();
+    this->In.clear();
+    return this->Refuse(what + " needs " + std::to_string(count) + " values, but " +
+      (end ? "the file ends after " + std::to_string(read) : "value " + std::to_string(read) + " is not a number"));
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMeshSegLegacyInput::SkipVariants(std::uint64_t count, const std::string& what)
+{
+  // A type and a word each, read without a check: VTK stores a value for each
+  // whether it reads or not.
+  if (!this->CheckWords(Multiply(count, 2), what))
+  {
+    return false;
+  }
+  int type = 0;
+  std::string word;
+  for (Count v = 0; v < count; ++v)
+  {
+    if (!(this->In >> type >> word))
+    {
+      const bool end = this->In.eof();
+      this->In.clear();
+      return this->Refuse(what + " needs " + std::to_string(count) + " variants, but " +
+        (end ? "the file ends after " + std::to_string(v) : "variant " + std::to_string(v) + " does not read"));
+    }
   }
   return true;
 }

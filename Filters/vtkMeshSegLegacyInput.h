@@ -7,14 +7,17 @@
  *          refused when it announces more than the rest of the file holds.
  *
  * Passing over data costs no memory: binary data is skipped by its exact
- * byte size (a string by its length header), ascii data word by word (a
- * string line by line), so a count is checked against what is there. A
+ * byte size (a string by its length header), ascii data read value by value
+ * as VTK reads it (a string line by line), so a count is checked against what
+ * is there, and a value VTK fails to read is refused. A
  * section's metadata is passed over by vtkMeshSegLegacyMetadata. A method returns
  * false when the file is refused (Problem) or when it stops making sense (an
  * empty Problem): VTK then stops reading or fails by itself.
  */
 #ifndef vtkMeshSegLegacyInput_h
 #define vtkMeshSegLegacyInput_h
+
+#include "vtkMeshSegLegacyTypes.h" // for Ascii
 
 #include <cstdint>
 #include <istream>
@@ -78,7 +81,9 @@ public:
   std::istream& Stream() { return this->In; }
 
 private:
-  bool SkipWords(std::uint64_t count, const std::string& what);
+  bool CheckWords(std::uint64_t count, const std::string& what);
+  bool ReadAscii(std::uint64_t count, vtkMeshSegLegacyTypes::Ascii type, const std::string& what);
+  bool SkipVariants(std::uint64_t count, const std::string& what);
   bool SkipBytes(std::uint64_t count, const std::string& what);
   bool SkipStrings(std::uint64_t count, const std::string& what);
 

@@ -175,6 +175,12 @@ void CheckAscii()
     { "scalars-cut.vtk",
       Header + Points + Polygons + "POINT_DATA 4\nSCALARS s float 3\nLOOKUP_TABLE default\n100000 200000 300000 400000\n",
       "POINT_DATA SCALARS s needs 12 values, but the file ends after 4" },
+    // VTK 9.2 stops an array at a value it cannot read and reads on from
+    // there as keywords (here into a lookup table it leaks).
+    { "scalars-not-a-number.vtk",
+      Header + Points + Polygons +
+        "POINT_DATA 4\nSCALARS s float\nLOOKUP_TABLE default\n1 2 LOOKUP_TABLE t 1\n0 0 0 x\n",
+      "POINT_DATA SCALARS s needs 4 values, but value 2 is not a number" },
     { "field-components.vtk", Header + Points + Polygons + "POINT_DATA 4\nFIELD f 1\na 100000000 4 float\n1 2 3 4\n",
       "FIELD f array a announces 100000000 components, more than the" },
     { "field-arrays.vtk", Header + "FIELD f 2000000000\n" + Points + Polygons,
