@@ -240,6 +240,13 @@ Capacity OfCompressed(const BinaryData& data, Bytes valueSize, const FileLayout&
     capacity.Problem = "its compression header announces blocks of 0 bytes";
     return capacity;
   }
+  // VTK reads a last block of that size, which is not there.
+  if (blocks == 0 && lastBlockSize > 0)
+  {
+    capacity.Problem = "its compression header announces no blocks, but a last block of " +
+      std::to_string(lastBlockSize) + " bytes";
+    return capacity;
+  }
   if (total > Multiply(compressed, file.MaxExpansion))
   {
     capacity.Problem = "its blocks announce " + std::to_string(total) + " bytes, more than their " +

@@ -13,9 +13,10 @@
  * last block and the compressed size of each block. It holds at most what the
  * header announces and at most what the file's bytes after the header hold;
  * compressed bytes, at most what they can expand to. A header that the file
- * cannot hold, blocks of no bytes (VTK divides by the block size), or blocks
- * announcing more than their compressed bytes can expand to (VTK allocates a
- * block before it decompresses it) are problems of their own.
+ * cannot hold, blocks of no bytes (VTK divides by the block size), a partial
+ * last block without blocks (VTK reads it), or blocks announcing more than
+ * their compressed bytes can expand to (VTK allocates a block before it
+ * decompresses it) are problems of their own.
  */
 #ifndef vtkMeshSegXMLArrayData_h
 #define vtkMeshSegXMLArrayData_h

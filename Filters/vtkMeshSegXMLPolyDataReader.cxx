@@ -111,15 +111,20 @@ bool vtkMeshSegXMLPolyDataReader::CheckCells(
   const std::string where = "piece " + std::to_string(this->Piece) + ": the " + kind;
   vtkXMLDataElement* eOffsets = cells ? this->FindDataArrayWithName(cells, "offsets") : nullptr;
   vtkXMLDataElement* eConnectivity = cells ? this->FindDataArrayWithName(cells, "connectivity") : nullptr;
-  // Without these arrays, or with offsets VTK cannot read, VTK itself refuses
-  // the cells before it allocates their connectivity.
-  if (!this->Layout.Stream || count <= 0 || !eOffsets || !eConnectivity)
+  // VTK reads the offsets first, then looks for the connectivity; without
+  // these arrays, or with offsets it cannot read, it refuses the cells before
+  // it allocates their connectivity.
+  if (!this->Layout.Stream || count <= 0 || !eOffsets)
   {
     return true;
   }
   if (!this->CheckArray(eOffsets, count, where + " offsets array"))
   {
     return false;
+  }
+  if (!eConnectivity)
+  {
+    return true;
   }
   auto offsets = vtk::TakeSmartPointer(vtkDataArray::SafeDownCast(this->CreateArray(eOffsets)));
   if (!offsets || offsets->GetNumberOfComponents() != 1)

@@ -141,6 +141,11 @@ void CheckCompressionHeaders()
   CheckRefused(Write("zlib-block-size.vtp", WithPointsHeaderWord(WithPointsHeaderWord(text, 1, 0x7fffffff), 2, 0)),
     "piece 0: the Points array cannot be read: its blocks announce 2147483647 bytes, more than their",
     vtkErrorCode::FileFormatError);
+  // VTK 9.2 reads the last block of no blocks (SIGSEGV).
+  CheckRefused(Write("zlib-no-blocks.vtp", WithPointsHeaderWord(text, 0, 0)),
+    "piece 0: the Points array cannot be read: its compression header announces no blocks, but a last block of 48 "
+    "bytes",
+    vtkErrorCode::FileFormatError);
   CheckRefused(Write("zlib-compressed-size.vtp", WithPointsHeaderWord(text, 3, 0x7fffffff)),
     "piece 0: the Points array cannot be read: its compressed blocks announce 2147483647 bytes, but the file "
     "has at most",
