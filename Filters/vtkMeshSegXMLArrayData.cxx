@@ -240,6 +240,14 @@ Capacity OfCompressed(const BinaryData& data, Bytes valueSize, const FileLayout&
     capacity.Problem = "its compression header announces blocks of 0 bytes";
     return capacity;
   }
+  // VTK finds a block by dividing by the block size: a longer last block
+  // takes it past the table of blocks.
+  if (lastBlockSize > blockSize && blocks > 0)
+  {
+    capacity.Problem = "its last block of " + std::to_string(lastBlockSize) + " bytes is longer than its blocks of " +
+      std::to_string(blockSize);
+    return capacity;
+  }
   // VTK reads a last block of that size, which is not there.
   if (blocks == 0 && lastBlockSize > 0)
   {

@@ -14,7 +14,8 @@
  * header announces and at most what the file's bytes after the header hold;
  * compressed bytes, at most what they can expand to. A header that the file
  * cannot hold, blocks of no bytes (VTK divides by the block size), a partial
- * last block without blocks (VTK reads it), or blocks announcing more than
+ * last block longer than the others (VTK then reads past its table of
+ * blocks) or without blocks (VTK reads it), or blocks announcing more than
  * their compressed bytes can expand to (VTK allocates a block before it
  * decompresses it) are problems of their own.
  */

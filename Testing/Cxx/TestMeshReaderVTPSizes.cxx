@@ -141,7 +141,10 @@ void CheckCompressionHeaders()
   CheckRefused(Write("zlib-block-size.vtp", WithPointsHeaderWord(WithPointsHeaderWord(text, 1, 0x7fffffff), 2, 0)),
     "piece 0: the Points array cannot be read: its blocks announce 2147483647 bytes, more than their",
     vtkErrorCode::FileFormatError);
-  // VTK 9.2 reads the last block of no blocks (SIGSEGV).
+  // VTK 9.2 reads past its table of blocks for these.
+  CheckRefused(Write("zlib-last-block.vtp", WithPointsHeaderWord(WithPointsHeaderWord(text, 1, 16), 2, 48)),
+    "piece 0: the Points array cannot be read: its last block of 48 bytes is longer than its blocks of 16",
+    vtkErrorCode::FileFormatError);
   CheckRefused(Write("zlib-no-blocks.vtp", WithPointsHeaderWord(text, 0, 0)),
     "piece 0: the Points array cannot be read: its compression header announces no blocks, but a last block of 48 "
     "bytes",
