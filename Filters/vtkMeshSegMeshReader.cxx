@@ -1,26 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeshSegMeshReader.h"
 
+#include "vtkMeshSegErrorObserver.h"
 #include "vtkMeshSegFileReader.h"
+#include "vtkMeshSegLegacySizes.h"
 #include "vtkMeshSegOFFReader.h"
 #include "vtkMeshSegPLYReader.h"
 #include "vtkMeshSegValidateMesh.h"
+#include "vtkMeshSegXMLPolyDataReader.h"
 
-#include "vtkCallbackCommand.h"
-#include "vtkCommand.h"
 #include "vtkErrorCode.h"
-#include "vtkExecutive.h"
-#include "vtkGenericDataObjectReader.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
-#include "vtkXMLDataElement.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -35,66 +33,14 @@ vtkStandardNewMacro(vtkMeshSegMeshReader);
 
 namespace
 {
-/// The first error an algorithm or its executive reports while this lives,
-/// without VTK's "ERROR: In FILE, line N\nvtkClass (0x...): " prefix. While
-/// observed, the errors are not printed.
-class FirstError
-{
-public:
-  explicit FirstError(vtkAlgorithm* algorithm)
-    : Algorithm(algorithm)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback(&FirstError::OnError);
-    this->Tags[0] = algorithm->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    this->Tags[1] = algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-  }
-  ~FirstError()
-  {
-    this->Algorithm->RemoveObserver(this->Tags[0]);
-    this->Algorithm->GetExecutive()->RemoveObserver(this->Tags[1]);
-  }
-  FirstError(const FirstError&) = delete;
-  FirstError& operator=(const FirstError&) = delete;
-
-  bool Seen = false;
-  std::string Message;
-
-private:
-  static void OnError(vtkObject*, unsigned long, void* clientData, void* callData)
-  {
-    auto* self = static_cast<FirstError*>(clientData);
-    if (self->Seen)
-    {
-      return;
-    }
-    self->Seen = true;
-    self->Message = callData ? static_cast<const char*>(callData) : "unknown error";
-    const auto colon = self->Message.find("): ");
-    if (colon != std::string::npos)
-    {
-      self->Message.erase(0, colon + 3);
-    }
-    while (!self->Message.empty() && (self->Message.back() == '\n' || self->Message.back() == ' '))
-    {
-      self->Message.pop_back();
-    }
-  }
-
-  vtkAlgorithm* Algorithm;
-  vtkNew<vtkCallbackCommand> Callback;
-  unsigned long Tags[2] = { 0, 0 };
-};
-
 /// Updates `algorithm` for the whole data (piece 0 of 1, also under MPI):
 /// its first error, or an empty string.
 std::string RunWhole(vtkAlgorithm* algorithm)
 {
-  FirstError error(algorithm);
+  vtkMeshSegErrorObserver error(algorithm);
   algorithm->UpdatePiece(0, 1, 0);
-  return error.Seen ? error.Message : std::string();
+  return error.HasError() ? error.GetFirstMessage() : std::string();
 }
-
 
 /// Why VTK 9.2's vtkSTLReader must not read `path`, or an empty string.
 /// It reads a file as binary STL unless vtksys calls it text (by its first
@@ -133,46 +79,6 @@ std::string BinarySTLProblem(const std::string& path)
   return std::string();
 }
 
-/// vtkXMLPolyDataReader refusing, as it reads a piece's description, a
-/// Points array of other than 3 components: VTK 9.2 reads such an array,
-/// cannot make it the points, and leaks it with its iterator.
-class XMLPolyDataReader : public vtkXMLPolyDataReader
-{
-public:
-  static XMLPolyDataReader* New();
-  vtkTypeMacro(XMLPolyDataReader, vtkXMLPolyDataReader);
-
-protected:
-  XMLPolyDataReader() = default;
-  ~XMLPolyDataReader() override = default;
-
-  int ReadPiece(vtkXMLDataElement* ePiece) override
-  {
-    if (!this->Superclass::ReadPiece(ePiece))
-    {
-      return 0;
-    }
-    vtkXMLDataElement* points = this->PointElements ? this->PointElements[this->Piece] : nullptr;
-    for (int i = 0; points && i < points->GetNumberOfNestedElements(); ++i)
-    {
-      int components = 1;
-      points->GetNestedElement(i)->GetScalarAttribute("NumberOfComponents", components);
-      if (components != 3)
-      {
-        vtkErrorMacro("piece " << this->Piece << ": the Points array has " << components
-                               << " components; points have 3");
-        return 0;
-      }
-    }
-    return 1;
-  }
-
-private:
-  XMLPolyDataReader(const XMLPolyDataReader&) = delete;
-  XMLPolyDataReader& operator=(const XMLPolyDataReader&) = delete;
-};
-vtkStandardNewMacro(XMLPolyDataReader);
-
 template <class Reader>
 vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path)
 {
@@ -202,11 +108,11 @@ vtkSmartPointer<vtkAlgorithm> ReaderFor(const std::string& ext, const std::strin
   }
   if (ext == "vtp")
   {
-    return NewReader<XMLPolyDataReader>(path);
+    return NewReader<vtkMeshSegXMLPolyDataReader>(path);
   }
   if (ext == "vtk")
   {
-    return NewReader<vtkGenericDataObjectReader>(path);
+    return NewReader<vtkPolyDataReader>(path);
   }
   return nullptr;
 }
@@ -303,18 +209,24 @@ int vtkMeshSegMeshReader::RequestData(
       return refuse(vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + problem);
     }
   }
-  if (auto* legacy = vtkGenericDataObjectReader::SafeDownCast(reader))
+  if (auto* legacy = vtkPolyDataReader::SafeDownCast(reader))
   {
-    FirstError error(legacy);
+    vtkMeshSegErrorObserver error(legacy);
     const bool polyData = legacy->IsFilePolyData() != 0;
-    if (error.Seen)
+    if (error.HasError())
     {
-      return refuse(vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + error.Message);
+      return refuse(
+        vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + error.GetFirstMessage());
     }
     if (!polyData)
     {
       return refuse(vtkErrorCode::FileFormatError,
         "'" + path + "' is a legacy VTK file but not polydata; extract its surface first");
+    }
+    const std::string problem = vtkMeshSegLegacySizes::Problem(path);
+    if (!problem.empty())
+    {
+      return refuse(vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + problem);
     }
   }
 

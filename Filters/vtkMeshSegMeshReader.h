@@ -7,7 +7,7 @@
  * The extension of FileName (any case) chooses the reader: `.off`
  * vtkMeshSegOFFReader, `.ply` vtkMeshSegPLYReader, `.obj` vtkOBJReader,
  * `.stl` vtkSTLReader, `.vtp` vtkXMLPolyDataReader, `.vtk`
- * vtkGenericDataObjectReader (legacy files holding polydata only). What the
+ * vtkPolyDataReader (legacy files holding polydata only). What the
  * reader returns then goes through vtkMeshSegValidateMesh (finite points,
  * cells of the right sizes, point ids in range, a tuple per point or cell in
  * every array). This is the read path of the meshseg tool and of
@@ -33,7 +33,16 @@
  *   header announces N triangles, but the file's S bytes hold M ..."; for
  *   a .vtp file whose Points array has other than 3 components (which VTK
  *   9.2 would read and leak), "piece P: the Points array has N components;
- *   points have 3".
+ *   points have 3"; for a .vtp file announcing more than an array's data
+ *   holds (VTK 9.2 would allocate for the announced size), e.g. "piece P:
+ *   the Points array must hold V values (T tuples of 3 components), but its
+ *   data holds at most M", "piece P: the Polys offsets end at E, so the
+ *   connectivity array must hold E values, but its data holds at most M" (see
+ *   vtkMeshSegXMLPolyDataReader); for a legacy .vtk file a section
+ *   announcing more than the rest of the file holds (VTK 9.2 would allocate
+ *   for it), e.g. "POINTS N float needs V values, but the B bytes left in the
+ *   file hold at most M", or a file on which VTK 9.2 loops forever or crashes
+ *   (see vtkMeshSegLegacySizes).
  *
  * Under MPI the file is read once, by piece 0; the other pieces are empty.
  *
