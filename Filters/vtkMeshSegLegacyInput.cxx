@@ -22,17 +22,7 @@ Count Multiply(Count a, Count b)
   return b != 0 && a > Most / b ? Most : a * b;
 }
 
-std::string Lower(std::string text)
-{
-  std::transform(
-    text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
-bool StartsWith(const std::string& text, const char* prefix)
-{
-  return text.compare(0, std::char_traits<char>::length(prefix), prefix) == 0;
-}
+using vtkMeshSegLegacyTypes::Lower;
 
 /// Reads `count` ascii values as `>> T` does; how many read.
 template <class T>

@@ -2,6 +2,7 @@
 #include "vtkMeshSegLegacyMetadata.h"
 
 #include "vtkMeshSegLegacyInput.h"
+#include "vtkMeshSegLegacyTypes.h"
 
 #include "vtkInformationDoubleKey.h"
 #include "vtkInformationDoubleVectorKey.h"
@@ -22,17 +23,8 @@ namespace vtkMeshSegLegacyMetadata
 {
 namespace
 {
-std::string Lower(std::string text)
-{
-  std::transform(
-    text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
-bool StartsWith(const std::string& text, const char* prefix)
-{
-  return text.compare(0, std::char_traits<char>::length(prefix), prefix) == 0;
-}
+using vtkMeshSegLegacyTypes::Lower;
+using vtkMeshSegLegacyTypes::StartsWith;
 
 /// How ReadInformation reads the data of a key.
 enum class KeyData

@@ -2,6 +2,7 @@
 #include "vtkMeshSegLegacySizes.h"
 
 #include "vtkMeshSegLegacyInput.h"
+#include "vtkMeshSegLegacyTypes.h"
 
 #include <algorithm>
 #include <cctype>
@@ -16,10 +17,7 @@ namespace vtkMeshSegLegacySizes
 {
 namespace
 {
-bool StartsWith(const std::string& text, const char* prefix)
-{
-  return text.compare(0, std::char_traits<char>::length(prefix), prefix) == 0;
-}
+using vtkMeshSegLegacyTypes::StartsWith;
 
 std::string Upper(std::string text)
 {

@@ -9,11 +9,28 @@
 #ifndef vtkMeshSegLegacyTypes_h
 #define vtkMeshSegLegacyTypes_h
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <string>
 
 namespace vtkMeshSegLegacyTypes
 {
+/// Whether `text` begins with `prefix` (the legacy format's keywords are
+/// matched by prefix, as vtkDataReader matches them).
+inline bool StartsWith(const std::string& text, const char* prefix)
+{
+  return text.compare(0, std::char_traits<char>::length(prefix), prefix) == 0;
+}
+
+/// `text` in lower case (the keywords and type names are case-blind).
+inline std::string Lower(std::string text)
+{
+  std::transform(
+    text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
 enum class Storage
 {
   Bits,     ///< 8 values a byte
@@ -49,7 +66,6 @@ struct Type
 /// prefix).
 inline Type Of(const std::string& name)
 {
-  auto starts = [&name](const char* prefix) { return name.compare(0, std::char_traits<char>::length(prefix), prefix) == 0; };
   struct Entry
   {
     const char* Name;
@@ -74,7 +90,7 @@ inline Type Of(const std::string& name)
     { "variant", false, { Storage::Variants, 1, Ascii::Int } } };
   for (const Entry& entry : entries)
   {
-    if (entry.Exact ? name == entry.Name : starts(entry.Name))
+    if (entry.Exact ? name == entry.Name : StartsWith(name, entry.Name))
     {
       return entry.Value;
     }
