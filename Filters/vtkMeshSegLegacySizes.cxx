@@ -159,20 +159,28 @@ private:
     }
     for (int a = 0; a < arrays; ++a)
     {
+      // VTK reads an array's name, sizes and type unchecked, and past one
+      // that fails, reads the array with what it had: a stale type, and a
+      // size of 0 or the largest.
+      const std::string header = "the header of array " + std::to_string(a) + " of FIELD " + name +
+        " does not read, and VTK 9.2 reads on with what it failed to read";
       std::string array;
       long long components = 0;
       long long tuples = 0;
       std::string type;
       if (!this->Input.Word(array))
       {
-        return false;
+        return this->Input.Refuse(header);
       }
       if (array == "NULL_ARRAY")
       {
         continue;
       }
-      if (!this->Input.Number(components) || !this->Input.Number(tuples) || !this->Input.Word(type) ||
-        !this->Input.SkipArray("FIELD " + name + " array " + array, tuples, components, type))
+      if (!this->Input.Number(components) || !this->Input.Number(tuples) || !this->Input.Word(type))
+      {
+        return this->Input.Refuse(header);
+      }
+      if (!this->Input.SkipArray("FIELD " + name + " array " + array, tuples, components, type))
       {
         return false;
       }

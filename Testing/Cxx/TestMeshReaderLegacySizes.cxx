@@ -185,6 +185,11 @@ void CheckAscii()
       "FIELD f array a announces 100000000 components, more than the" },
     { "field-arrays.vtk", Header + "FIELD f 2000000000\n" + Points + Polygons,
       "FIELD f announces 2000000000 arrays, more than the" },
+    // VTK 9.2 reads this array with its failed size: the largest, as strings.
+    { "field-header.vtk",
+      Header + Points + Polygons +
+        "POINT_DATA 4\nFIELD f 2\nnames 1 4 string\na\nb\nc\nd\nflags 1 99999999999999999999 bit\n",
+      "the header of array 1 of FIELD f does not read, and VTK 9.2 reads on with what it failed to read" },
     { "lookup-table.vtk",
       Header + Points + Polygons +
         "POINT_DATA 4\nSCALARS s float\nLOOKUP_TABLE t\n1 2 3 4\nLOOKUP_TABLE t 1000000000\n1 1 1 1\n",
