@@ -91,6 +91,18 @@ bool vtkMeshSegLegacyInput::IsKnownType(const std::string& type)
 }
 
 //------------------------------------------------------------------------------
+bool vtkMeshSegLegacyInput::CheckNumeric(const std::string& what, const std::string& type)
+{
+  using Storage = vtkMeshSegLegacyTypes::Storage;
+  const Storage kind = vtkMeshSegLegacyTypes::Of(Lower(type)).Kind;
+  if (kind == Storage::Strings || kind == Storage::Variants)
+  {
+    return this->Refuse(what + " is of type " + type + ", which VTK 9.2 reads, cannot use as numbers, and leaks");
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkMeshSegLegacyInput::Word(std::string& word)
 {
   return static_cast<bool>(this->In >> std::setw(255) >> word);

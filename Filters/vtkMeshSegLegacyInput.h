@@ -44,6 +44,10 @@ public:
   /// Whether ReadArray knows legacy type `type` (any case).
   static bool IsKnownType(const std::string& type);
 
+  /// Refuses `what`, which VTK wants as numbers, of a string or variant
+  /// type `type`: it reads such an array, cannot use it, and leaks it.
+  bool CheckNumeric(const std::string& what, const std::string& type);
+
   /// Whether the file's data is binary.
   bool IsBinary() const { return this->Binary; }
 

@@ -83,9 +83,13 @@ public:
       {
         // Past points of a type it does not know, VTK reads on: their data
         // as keywords.
-        if (!this->Input.Number(points) || !this->Input.Word(type) ||
-          (vtkMeshSegLegacyInput::IsKnownType(type) &&
-            !this->Input.SkipArray("POINTS " + std::to_string(points) + " " + type, points, 3, type)))
+        if (!this->Input.Number(points) || !this->Input.Word(type))
+        {
+          return false;
+        }
+        const std::string what = "POINTS " + std::to_string(points) + " " + type;
+        if (vtkMeshSegLegacyInput::IsKnownType(type) &&
+          (!this->Input.CheckNumeric(what, type) || !this->Input.SkipArray(what, points, 3, type)))
         {
           return false;
         }
@@ -276,8 +280,11 @@ private:
     {
       return false;
     }
+    // Pedigree ids and edge flags may be strings; the others must be numbers.
     std::string type;
-    return this->Input.Word(type) && this->Input.SkipArray(what, count, components, type);
+    const bool anyType = StartsWith(word, "pedigree_ids") || StartsWith(word, "edge_flags");
+    return this->Input.Word(type) && (anyType || this->Input.CheckNumeric(what, type)) &&
+      this->Input.SkipArray(what, count, components, type);
   }
 
   /// SCALARS NAME TYPE [COMPONENTS] LOOKUP_TABLE TABLE and its data.
@@ -300,7 +307,7 @@ private:
       }
     }
     std::string table;
-    return key == "lookup_table" && this->Input.Word(table) &&
+    return key == "lookup_table" && this->Input.Word(table) && this->Input.CheckNumeric(what, type) &&
       this->Input.SkipArray(what, count, components, type);
   }
 

@@ -185,6 +185,12 @@ void CheckAscii()
       "FIELD f array a announces 100000000 components, more than the" },
     { "field-arrays.vtk", Header + "FIELD f 2000000000\n" + Points + Polygons,
       "FIELD f announces 2000000000 arrays, more than the" },
+    // VTK 9.2 reads these strings, cannot use them as numbers, and leaks them.
+    { "scalars-strings.vtk",
+      Header + Points + Polygons + "POINT_DATA 4\nSCALARS s string\nLOOKUP_TABLE default\na\nb\nc\nd\n",
+      "POINT_DATA SCALARS s is of type string, which VTK 9.2 reads, cannot use as numbers, and leaks" },
+    { "points-strings.vtk", Header + "POINTS 4 string\na\nb\nc\nd\n" + Polygons,
+      "POINTS 4 string is of type string, which VTK 9.2 reads, cannot use as numbers, and leaks" },
     // VTK 9.2 reads this array with its failed size: the largest, as strings.
     { "field-header.vtk",
       Header + Points + Polygons +
