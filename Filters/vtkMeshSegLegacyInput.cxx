@@ -24,8 +24,8 @@ Count Multiply(Count a, Count b)
 
 std::string Lower(std::string text)
 {
-  std::transform(
-    text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(text.begin(), text.end(), text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
 }
 
@@ -97,7 +97,8 @@ bool vtkMeshSegLegacyInput::CheckNumeric(const std::string& what, const std::str
   const Storage kind = vtkMeshSegLegacyTypes::Of(Lower(type)).Kind;
   if (kind == Storage::Strings || kind == Storage::Variants)
   {
-    return this->Refuse(what + " is of type " + type + ", which VTK 9.2 reads, cannot use as numbers, and leaks");
+    return this->Refuse(
+      what + " is of type " + type + ", which VTK 9.2 reads, cannot use as numbers, and leaks");
   }
   return true;
 }
@@ -159,15 +160,15 @@ bool vtkMeshSegLegacyInput::CheckCount(const std::string& what, long long count,
 {
   if (count > 0 && static_cast<std::uint64_t>(count) > this->Left())
   {
-    return this->Refuse(what + " announces " + std::to_string(count) + " " + things + ", more than the " +
-      std::to_string(this->Left()) + " bytes left in the file");
+    return this->Refuse(what + " announces " + std::to_string(count) + " " + things +
+      ", more than the " + std::to_string(this->Left()) + " bytes left in the file");
   }
   return true;
 }
 
 //------------------------------------------------------------------------------
-bool vtkMeshSegLegacyInput::SkipArray(
-  const std::string& what, long long tuples, long long components, const std::string& type, bool metadata)
+bool vtkMeshSegLegacyInput::SkipArray(const std::string& what, long long tuples,
+  long long components, const std::string& type, bool metadata)
 {
   if (tuples < 0 || components < 0)
   {
@@ -197,7 +198,8 @@ bool vtkMeshSegLegacyInput::SkipArray(
       if (values > 0 && this->Binary)
       {
         std::getline(this->In, rest);
-        passed = this->SkipBytes(kind.Kind == Storage::Bits ? values / 8 + (values % 8 != 0) : Multiply(values, kind.Bytes),
+        passed = this->SkipBytes(kind.Kind == Storage::Bits ? values / 8 + (values % 8 != 0)
+                                                            : Multiply(values, kind.Bytes),
           what + " (" + std::to_string(values) + " values of " + type + ")");
       }
       else if (values > 0)
@@ -234,7 +236,8 @@ bool vtkMeshSegLegacyInput::SkipLegacyCells(const std::string& what, long long s
   }
   auto badCell = [&](Count index, long long points) {
     return this->Refuse(what + ": the cell at value " + std::to_string(index) + " announces " +
-      std::to_string(points) + " points, but " + std::to_string(values - index - 1) + " values follow it");
+      std::to_string(points) + " points, but " + std::to_string(values - index - 1) +
+      " values follow it");
   };
   Count cellAt = 0;
   if (this->Binary)
@@ -245,15 +248,17 @@ bool vtkMeshSegLegacyInput::SkipLegacyCells(const std::string& what, long long s
       const Count n = std::min<Count>((values - index) * 4, sizeof(block));
       if (!this->In.read(reinterpret_cast<char*>(block), static_cast<std::streamsize>(n)))
       {
-        return this->Refuse(what + " needs " + std::to_string(size) + " ints, but the file ends before");
+        return this->Refuse(
+          what + " needs " + std::to_string(size) + " ints, but the file ends before");
       }
       for (Count b = 0; b < n; b += 4, ++index)
       {
         if (index == cellAt)
         {
-          const std::int32_t points = static_cast<std::int32_t>((static_cast<std::uint32_t>(block[b]) << 24) |
-            (static_cast<std::uint32_t>(block[b + 1]) << 16) | (static_cast<std::uint32_t>(block[b + 2]) << 8) |
-            block[b + 3]);
+          const std::int32_t points =
+            static_cast<std::int32_t>((static_cast<std::uint32_t>(block[b]) << 24) |
+              (static_cast<std::uint32_t>(block[b + 1]) << 16) |
+              (static_cast<std::uint32_t>(block[b + 2]) << 8) | block[b + 3]);
           if (points < 0 || static_cast<Count>(points) >= values - index)
           {
             return badCell(index, points);
@@ -275,8 +280,8 @@ bool vtkMeshSegLegacyInput::SkipLegacyCells(const std::string& what, long long s
       scanner.Finish();
       if (this->In.peek() == EOF)
       {
-        this->Refuse(
-          what + " needs " + std::to_string(size) + " values, but the file ends after " + std::to_string(index));
+        this->Refuse(what + " needs " + std::to_string(size) + " values, but the file ends after " +
+          std::to_string(index));
       }
       return false;
     }
@@ -318,8 +323,8 @@ bool vtkMeshSegLegacyInput::SkipLookupTable(const std::string& what, long long e
   {
     if (!(this->In >> value))
     {
-      return this->Refuse(what + " needs " + std::to_string(values) + " numbers, but value " + std::to_string(v) +
-        (this->In.eof() ? " is past the end of the file" : " is not a number"));
+      return this->Refuse(what + " needs " + std::to_string(values) + " numbers, but value " +
+        std::to_string(v) + (this->In.eof() ? " is past the end of the file" : " is not a number"));
     }
   }
   return true;
@@ -331,8 +336,8 @@ bool vtkMeshSegLegacyInput::SkipBytes(std::uint64_t count, const std::string& wh
   const Count left = this->Left();
   if (count > left)
   {
-    return this->Refuse(
-      what + " needs " + std::to_string(count) + " bytes, but the file has " + std::to_string(left) + " left");
+    return this->Refuse(what + " needs " + std::to_string(count) + " bytes, but the file has " +
+      std::to_string(left) + " left");
   }
   this->In.seekg(static_cast<std::streamoff>(count), std::ios::cur);
   return true;
@@ -344,13 +349,15 @@ bool vtkMeshSegLegacyInput::CheckWords(std::uint64_t count, const std::string& w
   if (count > this->MostWords())
   {
     return this->Refuse(what + " needs " + std::to_string(count) + " values, but the " +
-      std::to_string(this->Left()) + " bytes left in the file hold at most " + std::to_string(this->MostWords()));
+      std::to_string(this->Left()) + " bytes left in the file hold at most " +
+      std::to_string(this->MostWords()));
   }
   return true;
 }
 
 //------------------------------------------------------------------------------
-bool vtkMeshSegLegacyInput::ReadAscii(std::uint64_t count, vtkMeshSegLegacyTypes::Ascii type, const std::string& what)
+bool vtkMeshSegLegacyInput::ReadAscii(
+  std::uint64_t count, vtkMeshSegLegacyTypes::Ascii type, const std::string& what)
 {
   // Read as VTK reads them. One it fails to read is refused: there VTK stops
   // the array, its other values left as allocated, and reads on from that
@@ -365,7 +372,8 @@ bool vtkMeshSegLegacyInput::ReadAscii(std::uint64_t count, vtkMeshSegLegacyTypes
     const bool end = this->In.eof();
     this->In.clear();
     return this->Refuse(what + " needs " + std::to_string(count) + " values, but " +
-      (end ? "the file ends after " + std::to_string(read) : "value " + std::to_string(read) + " is not a number"));
+      (end ? "the file ends after " + std::to_string(read)
+           : "value " + std::to_string(read) + " is not a number"));
   }
   return true;
 }
@@ -388,7 +396,8 @@ bool vtkMeshSegLegacyInput::SkipVariants(std::uint64_t count, const std::string&
       const bool end = this->In.eof();
       this->In.clear();
       return this->Refuse(what + " needs " + std::to_string(count) + " variants, but " +
-        (end ? "the file ends after " + std::to_string(v) : "variant " + std::to_string(v) + " does not read"));
+        (end ? "the file ends after " + std::to_string(v)
+             : "variant " + std::to_string(v) + " does not read"));
     }
   }
   return true;
@@ -410,8 +419,8 @@ bool vtkMeshSegLegacyInput::SkipStrings(std::uint64_t count, const std::string& 
     {
       if (!std::getline(this->In, line))
       {
-        return this->Refuse(
-          what + " needs " + std::to_string(count) + " strings, but the file ends after " + std::to_string(s));
+        return this->Refuse(what + " needs " + std::to_string(count) +
+          " strings, but the file ends after " + std::to_string(s));
       }
       continue;
     }
@@ -423,8 +432,8 @@ bool vtkMeshSegLegacyInput::SkipStrings(std::uint64_t count, const std::string& 
     unsigned char bytes[8] = { 0 };
     if (first == EOF || !this->In.read(reinterpret_cast<char*>(bytes), header))
     {
-      return this->Refuse(
-        what + " needs " + std::to_string(count) + " strings, but the file ends after " + std::to_string(s));
+      return this->Refuse(what + " needs " + std::to_string(count) +
+        " strings, but the file ends after " + std::to_string(s));
     }
     Count length = header == 8 ? bytes[0] : bytes[0] & 0x3f;
     for (int b = 1; b < header; ++b)

@@ -54,8 +54,8 @@ public:
   /// Passes over the data of `tuples` tuples of `components` values of legacy
   /// type `type` (as ReadArray reads them, with their metadata when
   /// `metadata`). `what` names the section in Problem.
-  bool SkipArray(const std::string& what, long long tuples, long long components, const std::string& type,
-    bool metadata = true);
+  bool SkipArray(const std::string& what, long long tuples, long long components,
+    const std::string& type, bool metadata = true);
 
   /// Passes over the `size` ints of cells in the layout of file versions
   /// before 5 (a point count, then the points, a cell), refusing a count

@@ -24,8 +24,8 @@ namespace
 {
 std::string Lower(std::string text)
 {
-  std::transform(
-    text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(text.begin(), text.end(), text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
 }
 
@@ -37,15 +37,15 @@ bool StartsWith(const std::string& text, const char* prefix)
 /// How ReadInformation reads the data of a key.
 enum class KeyData
 {
-  None,          ///< a key it cannot read: nothing
-  String,        ///< a line "DATA value"
-  Double,        ///< DATA and a number of the key's type, then the line's end
+  None,   ///< a key it cannot read: nothing
+  String, ///< a line "DATA value"
+  Double, ///< DATA and a number of the key's type, then the line's end
   IdType,
   Integer,
   UnsignedLong,
-  DoubleVector,  ///< DATA, a length, the numbers, then the line's end
+  DoubleVector, ///< DATA, a length, the numbers, then the line's end
   IntegerVector,
-  StringVector   ///< DATA and a length, the line's end, then a line a string
+  StringVector ///< DATA and a length, the line's end, then a line a string
 };
 
 KeyData KeyDataOf(vtkInformationKey* key)
@@ -130,7 +130,8 @@ bool SkipInformation(vtkMeshSegLegacyInput& input, const std::string& what, int 
     } while (line.empty());
     char name[256];
     char location[256];
-    if (!StartsWith(line, "NAME ") || std::sscanf(line.c_str(), "NAME %255s LOCATION %255s", name, location) != 2)
+    if (!StartsWith(line, "NAME ") ||
+      std::sscanf(line.c_str(), "NAME %255s LOCATION %255s", name, location) != 2)
     {
       continue;
     }
@@ -156,8 +157,8 @@ bool SkipInformation(vtkMeshSegLegacyInput& input, const std::string& what, int 
     {
       continue;
     }
-    const bool vector =
-      kind == KeyData::DoubleVector || kind == KeyData::IntegerVector || kind == KeyData::StringVector;
+    const bool vector = kind == KeyData::DoubleVector || kind == KeyData::IntegerVector ||
+      kind == KeyData::StringVector;
     int length = 0;
     if (!vector)
     {
@@ -186,14 +187,16 @@ bool SkipInformation(vtkMeshSegLegacyInput& input, const std::string& what, int 
     }
     if (length < 0)
     {
-      return input.Refuse("the information key " + std::string(name) + " of " + what + " announces a negative length");
+      return input.Refuse("the information key " + std::string(name) + " of " + what +
+        " announces a negative length");
     }
     // VTK reserves the values before it reads them.
     if (static_cast<std::uint64_t>(length) > input.MostWords())
     {
-      return input.Refuse("the information key " + std::string(name) + " of " + what + " announces " +
-        std::to_string(length) + " values, but the " + std::to_string(input.Left()) +
-        " bytes left in the file hold at most " + std::to_string(input.MostWords()));
+      return input.Refuse("the information key " + std::string(name) + " of " + what +
+        " announces " + std::to_string(length) + " values, but the " +
+        std::to_string(input.Left()) + " bytes left in the file hold at most " +
+        std::to_string(input.MostWords()));
     }
     if (length == 0)
     {
@@ -225,8 +228,8 @@ bool Skip(vtkMeshSegLegacyInput& input, const std::string& what, long long compo
     blanks = c == '\n' ? 0 : blanks + 1;
     if (blanks == 256)
     {
-      return input.Refuse(
-        "a run of 256 blanks follows the data of " + what + ", on which VTK 9.2's legacy reader loops forever");
+      return input.Refuse("a run of 256 blanks follows the data of " + what +
+        ", on which VTK 9.2's legacy reader loops forever");
     }
   }
   in.clear();
@@ -253,13 +256,14 @@ bool Skip(vtkMeshSegLegacyInput& input, const std::string& what, long long compo
       {
         if (!input.Line(line))
         {
-          return input.Refuse(
-            "the METADATA of " + what + " ends before its " + std::to_string(components) + " component names");
+          return input.Refuse("the METADATA of " + what + " ends before its " +
+            std::to_string(components) + " component names");
         }
       }
     }
     int keys = 0;
-    if (StartsWith(line, "information") && std::sscanf(line.c_str(), "information %d", &keys) == 1 &&
+    if (StartsWith(line, "information") &&
+      std::sscanf(line.c_str(), "information %d", &keys) == 1 &&
       !SkipInformation(input, what, keys))
     {
       return false;

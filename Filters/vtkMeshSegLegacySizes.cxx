@@ -23,8 +23,8 @@ bool StartsWith(const std::string& text, const char* prefix)
 
 std::string Upper(std::string text)
 {
-  std::transform(
-    text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  std::transform(text.begin(), text.end(), text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   return text;
 }
 
@@ -73,8 +73,8 @@ public:
         {
           if (this->Input.Problem.empty())
           {
-            this->Input.Refuse(
-              "its dataset's FIELD cannot be read, and VTK 9.2's vtkPolyDataReader crashes on such a field");
+            this->Input.Refuse("its dataset's FIELD cannot be read, and VTK 9.2's "
+                               "vtkPolyDataReader crashes on such a field");
           }
           return false;
         }
@@ -203,8 +203,9 @@ private:
     // thousands, where files written by VTK have two.
     if (depth > 256)
     {
-      return this->Input.Refuse("the file switches between POINT_DATA and CELL_DATA more than 256 times, and VTK "
-                                "9.2's vtkPolyDataReader reads each switch a call deeper, until its stack overflows");
+      return this->Input.Refuse(
+        "the file switches between POINT_DATA and CELL_DATA more than 256 times, and VTK "
+        "9.2's vtkPolyDataReader reads each switch a call deeper, until its stack overflows");
     }
     std::string word;
     while (this->Input.LowerWord(word))
@@ -274,7 +275,8 @@ private:
     if (colours)
     {
       return this->Input.Number(components) &&
-        this->Input.SkipArray(what, count, components, this->Input.IsBinary() ? "unsigned_char" : "float");
+        this->Input.SkipArray(
+          what, count, components, this->Input.IsBinary() ? "unsigned_char" : "float");
     }
     if (coordinates && (!this->Input.Number(components) || components < 1 || components > 3))
     {
@@ -307,8 +309,8 @@ private:
       }
     }
     std::string table;
-    return key == "lookup_table" && this->Input.Word(table) && this->Input.CheckNumeric(what, type) &&
-      this->Input.SkipArray(what, count, components, type);
+    return key == "lookup_table" && this->Input.Word(table) &&
+      this->Input.CheckNumeric(what, type) && this->Input.SkipArray(what, count, components, type);
   }
 
 public:
@@ -344,7 +346,8 @@ Walk Check(const std::string& path)
   {
     return walk;
   }
-  std::transform(type.begin(), type.end(), type.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(
+    type.begin(), type.end(), type.begin(), [](unsigned char c) { return std::tolower(c); });
   if (!StartsWith(type, "ascii") && !StartsWith(type, "binary"))
   {
     return walk;

@@ -49,7 +49,9 @@ struct Type
 /// prefix).
 inline Type Of(const std::string& name)
 {
-  auto starts = [&name](const char* prefix) { return name.compare(0, std::char_traits<char>::length(prefix), prefix) == 0; };
+  auto starts = [&name](const char* prefix) {
+    return name.compare(0, std::char_traits<char>::length(prefix), prefix) == 0;
+  };
   struct Entry
   {
     const char* Name;
@@ -58,17 +60,20 @@ inline Type Of(const std::string& name)
   };
   // vtkidtype is written as int; char and unsigned char read as int.
   static const Entry entries[] = { { "bit", false, { Storage::Bits, 0, Ascii::LongLong } },
-    { "char", true, { Storage::Fixed, 1, Ascii::Int } }, { "signed_char", true, { Storage::Fixed, 1, Ascii::Int } },
+    { "char", true, { Storage::Fixed, 1, Ascii::Int } },
+    { "signed_char", true, { Storage::Fixed, 1, Ascii::Int } },
     { "unsigned_char", false, { Storage::Fixed, 1, Ascii::Int } },
     { "short", false, { Storage::Fixed, 2, Ascii::Short } },
     { "unsigned_short", false, { Storage::Fixed, 2, Ascii::UnsignedShort } },
-    { "vtkidtype", false, { Storage::Fixed, 4, Ascii::Int } }, { "int", false, { Storage::Fixed, 4, Ascii::Int } },
+    { "vtkidtype", false, { Storage::Fixed, 4, Ascii::Int } },
+    { "int", false, { Storage::Fixed, 4, Ascii::Int } },
     { "unsigned_int", false, { Storage::Fixed, 4, Ascii::UnsignedInt } },
     { "long", false, { Storage::Fixed, sizeof(long), Ascii::Long } },
     { "unsigned_long", false, { Storage::Fixed, sizeof(long), Ascii::UnsignedLong } },
     { "vtktypeint64", false, { Storage::Fixed, 8, Ascii::LongLong } },
     { "vtktypeuint64", false, { Storage::Fixed, 8, Ascii::UnsignedLongLong } },
-    { "float", false, { Storage::Fixed, 4, Ascii::Float } }, { "double", false, { Storage::Fixed, 8, Ascii::Double } },
+    { "float", false, { Storage::Fixed, 4, Ascii::Float } },
+    { "double", false, { Storage::Fixed, 8, Ascii::Double } },
     { "string", false, { Storage::Strings, 1, Ascii::Int } },
     { "utf8_string", false, { Storage::Strings, 1, Ascii::Int } },
     { "variant", false, { Storage::Variants, 1, Ascii::Int } } };

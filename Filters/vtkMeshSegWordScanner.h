@@ -83,7 +83,8 @@ public:
     }
     this->End = this->BlockStart + static_cast<std::streamoff>(this->At);
     value = negative ? -value : value;
-    return digits && value >= std::numeric_limits<int>::min() && value <= std::numeric_limits<int>::max();
+    return digits && value >= std::numeric_limits<int>::min() &&
+      value <= std::numeric_limits<int>::max();
   }
 
   void Finish()
@@ -98,8 +99,8 @@ private:
     if (this->At == this->Length)
     {
       this->BlockStart += static_cast<std::streamoff>(this->Length);
-      this->Length =
-        static_cast<std::size_t>(std::max<std::streamsize>(this->In.read(this->Block, sizeof(this->Block)).gcount(), 0));
+      this->Length = static_cast<std::size_t>(
+        std::max<std::streamsize>(this->In.read(this->Block, sizeof(this->Block)).gcount(), 0));
       this->At = 0;
     }
     return this->At < this->Length ? static_cast<unsigned char>(this->Block[this->At]) : EOF;

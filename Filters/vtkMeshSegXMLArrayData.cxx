@@ -132,7 +132,8 @@ std::string DecodeBase64(std::istream& in, std::int64_t start, Bytes count)
       break;
     }
     const char decoded[3] = { static_cast<char>((d[0] << 2) | (d[1] >> 4)),
-      static_cast<char>(((d[1] & 0x0f) << 4) | (d[2] >> 2)), static_cast<char>(((d[2] & 0x03) << 6) | d[3]) };
+      static_cast<char>(((d[1] & 0x0f) << 4) | (d[2] >> 2)),
+      static_cast<char>(((d[2] & 0x03) << 6) | d[3]) };
     const int n = group[2] == '=' ? 1 : (group[3] == '=' ? 2 : 3);
     bytes.append(decoded, n);
     if (n < 3)
@@ -212,7 +213,8 @@ Capacity OfCompressed(const BinaryData& data, Bytes valueSize, const FileLayout&
   {
     const Bytes room = data.BytesAfter(0) / word;
     capacity.Problem = "its compression header announces " + std::to_string(blocks) +
-      " blocks, but the file has room for the sizes of at most " + std::to_string(room > 3 ? room - 3 : 0);
+      " blocks, but the file has room for the sizes of at most " +
+      std::to_string(room > 3 ? room - 3 : 0);
     return capacity;
   }
   const std::string header = data.Read(headerSize);
@@ -233,8 +235,9 @@ Capacity OfCompressed(const BinaryData& data, Bytes valueSize, const FileLayout&
       " bytes, but the file has at most " + std::to_string(stored) + " after its header";
     return capacity;
   }
-  const Bytes total =
-    blocks == 0 ? 0 : Add(Multiply(blocks - 1, blockSize), lastBlockSize ? lastBlockSize : blockSize);
+  const Bytes total = blocks == 0
+    ? 0
+    : Add(Multiply(blocks - 1, blockSize), lastBlockSize ? lastBlockSize : blockSize);
   if (total > 0 && blockSize == 0)
   {
     capacity.Problem = "its compression header announces blocks of 0 bytes";
@@ -244,8 +247,8 @@ Capacity OfCompressed(const BinaryData& data, Bytes valueSize, const FileLayout&
   // takes it past the table of blocks.
   if (lastBlockSize > blockSize && blocks > 0)
   {
-    capacity.Problem = "its last block of " + std::to_string(lastBlockSize) + " bytes is longer than its blocks of " +
-      std::to_string(blockSize);
+    capacity.Problem = "its last block of " + std::to_string(lastBlockSize) +
+      " bytes is longer than its blocks of " + std::to_string(blockSize);
     return capacity;
   }
   // VTK reads a last block of that size, which is not there.

@@ -43,17 +43,20 @@ vtkMeshSegXMLArrayData::FileLayout vtkMeshSegXMLPolyDataReader::FindLayout()
   const char* encoding = appended ? appended->GetAttribute("encoding") : nullptr;
   layout.AppendedBase64 = !encoding || std::strcmp(encoding, "raw") != 0;
   vtkDataCompressor* compressor = this->XMLParser->GetCompressor();
-  layout.MaxExpansion = compressor ? vtkMeshSegXMLArrayData::MaxExpansion(compressor->GetClassName()) : 0;
+  layout.MaxExpansion =
+    compressor ? vtkMeshSegXMLArrayData::MaxExpansion(compressor->GetClassName()) : 0;
   return layout;
 }
 
 //------------------------------------------------------------------------------
-bool vtkMeshSegXMLPolyDataReader::CheckComponents(vtkXMLDataElement* element, const std::string& what)
+bool vtkMeshSegXMLPolyDataReader::CheckComponents(
+  vtkXMLDataElement* element, const std::string& what)
 {
   // Creating an array, VTK allocates a tuple of doubles for its components.
   int components = 1;
   element->GetScalarAttribute("NumberOfComponents", components);
-  if (this->Layout.Stream && components > 0 && static_cast<std::uint64_t>(components) > this->Layout.FileSize)
+  if (this->Layout.Stream && components > 0 &&
+    static_cast<std::uint64_t>(components) > this->Layout.FileSize)
   {
     vtkErrorMacro(<< what << " has " << components << " components, more than the file's "
                   << this->Layout.FileSize << " bytes");
@@ -96,8 +99,10 @@ bool vtkMeshSegXMLPolyDataReader::CheckArray(
   }
   if (values > capacity.Values)
   {
-    vtkErrorMacro(<< what << " must hold " << values << " values"
-                  << (components > 1 ? " (" + std::to_string(tuples) + " tuples of " + std::to_string(components) + " components)" : std::string())
+    const std::string shape = components > 1
+      ? " (" + std::to_string(tuples) + " tuples of " + std::to_string(components) + " components)"
+      : std::string();
+    vtkErrorMacro(<< what << " must hold " << values << " values" << shape
                   << ", but its data holds at most " << capacity.Values);
     return false;
   }
@@ -110,7 +115,8 @@ bool vtkMeshSegXMLPolyDataReader::CheckCells(
 {
   const std::string where = "piece " + std::to_string(this->Piece) + ": the " + kind;
   vtkXMLDataElement* eOffsets = cells ? this->FindDataArrayWithName(cells, "offsets") : nullptr;
-  vtkXMLDataElement* eConnectivity = cells ? this->FindDataArrayWithName(cells, "connectivity") : nullptr;
+  vtkXMLDataElement* eConnectivity =
+    cells ? this->FindDataArrayWithName(cells, "connectivity") : nullptr;
   // VTK reads the offsets first, then looks for the connectivity; without
   // these arrays, or with offsets it cannot read, it refuses the cells before
   // it allocates their connectivity.
@@ -142,9 +148,10 @@ bool vtkMeshSegXMLPolyDataReader::CheckCells(
     const double offset = offsets->GetComponent(i, 0);
     if (!(offset >= end))
     {
+      const std::string after =
+        i > 0 ? " after " + offsets->GetVariantValue(i - 1).ToString() : std::string();
       vtkErrorMacro(<< where << " offsets must not decrease from 0, but offset " << i << " is "
-                    << offsets->GetVariantValue(i).ToString()
-                    << (i > 0 ? " after " + offsets->GetVariantValue(i - 1).ToString() : std::string()));
+                    << offsets->GetVariantValue(i).ToString() << after);
       return false;
     }
     end = offset;
@@ -173,7 +180,8 @@ bool vtkMeshSegXMLPolyDataReader::CheckCells(
     return false;
   }
   vtkIdType announced = 0;
-  if (eConnectivity->GetScalarAttribute("NumberOfTuples", announced) && static_cast<double>(announced) != end)
+  if (eConnectivity->GetScalarAttribute("NumberOfTuples", announced) &&
+    static_cast<double>(announced) != end)
   {
     vtkErrorMacro(<< where << " connectivity array announces NumberOfTuples " << announced
                   << ", but the offsets end at " << last);
@@ -189,13 +197,18 @@ int vtkMeshSegXMLPolyDataReader::ReadPrimaryElement(vtkXMLDataElement* ePrimary)
   for (int i = 0; i < ePrimary->GetNumberOfNestedElements(); ++i)
   {
     vtkXMLDataElement* fieldData = ePrimary->GetNestedElement(i);
-    for (int a = 0; std::strcmp(fieldData->GetName(), "FieldData") == 0 && a < fieldData->GetNumberOfNestedElements(); ++a)
+    if (std::strcmp(fieldData->GetName(), "FieldData") != 0)
+    {
+      continue;
+    }
+    for (int a = 0; a < fieldData->GetNumberOfNestedElements(); ++a)
     {
       vtkXMLDataElement* array = fieldData->GetNestedElement(a);
       const char* name = array->GetAttribute("Name");
       vtkIdType tuples = 0;
       array->GetScalarAttribute("NumberOfTuples", tuples);
-      if (!this->CheckArray(array, tuples, std::string("the field data array '") + (name ? name : "") + "'"))
+      if (!this->CheckArray(
+            array, tuples, std::string("the field data array '") + (name ? name : "") + "'"))
       {
         return 0;
       }
@@ -224,10 +237,19 @@ int vtkMeshSegXMLPolyDataReader::ReadPiece(vtkXMLDataElement* ePiece)
                              << " components; points have 3");
       return 0;
     }
-    if (!this->CheckArray(points->GetNestedElement(i), this->NumberOfPoints[piece], where + "Points array"))
+    if (!this->CheckArray(
+          points->GetNestedElement(i), this->NumberOfPoints[piece], where + "Points array"))
     {
       return 0;
     }
+  }
+  // The piece's cells, summed without overflow (VTK's own sum may wrap).
+  const vtkIdType most = std::numeric_limits<vtkIdType>::max();
+  vtkIdType cells = 0;
+  for (const vtkIdType count : { this->NumberOfVerts[piece], this->NumberOfLines[piece],
+         this->NumberOfStrips[piece], this->NumberOfPolys[piece] })
+  {
+    cells = count <= 0 ? cells : (cells > most - count ? most : cells + count);
   }
   struct Attributes
   {
@@ -237,7 +259,7 @@ int vtkMeshSegXMLPolyDataReader::ReadPiece(vtkXMLDataElement* ePiece)
   };
   for (const Attributes& data :
     { Attributes{ this->PointDataElements[piece], this->NumberOfPoints[piece], "point" },
-      Attributes{ this->CellDataElements[piece], this->GetNumberOfCellsInPiece(piece), "cell" } })
+      Attributes{ this->CellDataElements[piece], cells, "cell" } })
   {
     for (int a = 0; data.Element && a < data.Element->GetNumberOfNestedElements(); ++a)
     {
@@ -250,7 +272,8 @@ int vtkMeshSegXMLPolyDataReader::ReadPiece(vtkXMLDataElement* ePiece)
       }
     }
   }
-  const bool cellsFit = this->CheckCells(this->VertElements[piece], this->NumberOfVerts[piece], "Verts") &&
+  const bool cellsFit =
+    this->CheckCells(this->VertElements[piece], this->NumberOfVerts[piece], "Verts") &&
     this->CheckCells(this->LineElements[piece], this->NumberOfLines[piece], "Lines") &&
     this->CheckCells(this->StripElements[piece], this->NumberOfStrips[piece], "Strips") &&
     this->CheckCells(this->PolyElements[piece], this->NumberOfPolys[piece], "Polys");
