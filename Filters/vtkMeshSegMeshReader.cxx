@@ -79,6 +79,63 @@ std::string BinarySTLProblem(const std::string& path)
   return std::string();
 }
 
+/// Why VTK 9.2's vtkOBJReader must not read `path`, or an empty string: it
+/// crashes (SIGSEGV) on faces with texture coordinate indices ("f 1/1 ...")
+/// in a file without texture coordinates ("vt").
+std::string OBJTextureProblem(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::string command;
+  long long number = 0;
+  long long textured = 0; // the first face line with a texture index
+  bool continued = false; // a line ending in '\' goes on on the next
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  while (std::getline(in, line))
+  {
+    ++number;
+    std::size_t at = 0;
+    auto word = [&]() {
+      while (at < line.size() && blank(line[at]))
+      {
+        ++at;
+      }
+      const std::size_t start = at;
+      while (at < line.size() && !blank(line[at]))
+      {
+        ++at;
+      }
+      return line.substr(start, at - start);
+    };
+    if (!continued)
+    {
+      command = word();
+    }
+    if (command == "vt")
+    {
+      return std::string();
+    }
+    for (std::string vertex = word(); command == "f" && textured == 0 && !vertex.empty();
+         vertex = word())
+    {
+      const auto slash = vertex.find('/');
+      if (slash != std::string::npos && slash + 1 < vertex.size() && vertex[slash + 1] != '/')
+      {
+        textured = number;
+      }
+    }
+    const auto last = line.find_last_not_of(" \t\r");
+    continued = last != std::string::npos && line[last] == '\\';
+  }
+  if (textured == 0)
+  {
+    return std::string();
+  }
+  return "the face at line " + std::to_string(textured) +
+    " gives texture coordinate indices, but the file has no texture coordinates (vt), on which "
+    "VTK 9.2's vtkOBJReader crashes";
+}
+
 template <class Reader>
 vtkSmartPointer<vtkAlgorithm> NewReader(const std::string& path)
 {
@@ -201,9 +258,9 @@ int vtkMeshSegMeshReader::RequestData(
   {
     return refuse(vtkErrorCode::CannotOpenFileError, "cannot open '" + path + "'");
   }
-  if (ext == "stl")
+  if (ext == "stl" || ext == "obj")
   {
-    const std::string problem = BinarySTLProblem(path);
+    const std::string problem = ext == "stl" ? BinarySTLProblem(path) : OBJTextureProblem(path);
     if (!problem.empty())
     {
       return refuse(vtkErrorCode::FileFormatError, "cannot read '" + path + "': " + problem);

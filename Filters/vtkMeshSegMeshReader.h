@@ -30,9 +30,13 @@
  *   with an 80-byte header and a 4-byte triangle count, but the file has N
  *   bytes", or whose count is larger than the 50-byte triangles the file
  *   holds (VTK 9.2 would allocate for the count unchecked), "the binary STL
- *   header announces N triangles, but the file's S bytes hold M ..."; for
- *   a .vtp file whose Points array has other than 3 components (which VTK
- *   9.2 would read and leak), "piece P: the Points array has N components;
+ *   header announces N triangles, but the file's S bytes hold M ..."; for an
+ *   OBJ file whose faces give texture coordinate indices without any texture
+ *   coordinates (on which VTK 9.2's vtkOBJReader crashes), "the face at line
+ *   L gives texture coordinate indices, but the file has no texture
+ *   coordinates (vt) ..."; for a .vtp file whose Points array has other
+ *   than 3 components (which VTK 9.2 would read and leak), "piece P: the
+ *   Points array has N components;
  *   points have 3"; for a .vtp file announcing more than an array's data
  *   holds (VTK 9.2 would allocate for the announced size), e.g. "piece P:
  *   the Points array must hold V values (T tuples of 3 components), but its

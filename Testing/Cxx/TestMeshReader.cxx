@@ -135,6 +135,17 @@ int TestMeshReader(int, char*[])
   CheckRefused(Write("index.ply", badIndex), "Malformed PLY file", vtkErrorCode::FileFormatError);
   CheckRefused(Write("cut.off", std::string(OFF).substr(0, 40)), "Malformed OFF file",
     vtkErrorCode::FileFormatError);
+  // VTK 9.2's vtkOBJReader crashes on texture indices without texture coordinates.
+  const std::string textured = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1/1 3/1 2/1\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  CheckRefused(Write("texture.obj", textured),
+    "the face at line 5 gives texture coordinate indices, but the file has no texture coordinates (vt)",
+    vtkErrorCode::FileFormatError);
+  {
+    vtkNew<vtkMeshSegMeshReader> reader;
+    const Errors errors = Read(reader, Write("texture-coordinates.obj", "vt 0 0\n" + textured));
+    CHECK(errors.Count == 0 && reader->GetOutput()->GetNumberOfPolys() == 4,
+      "an OBJ file with texture coordinates reads");
+  }
   std::string nan = STL;
   nan.replace(nan.find("vertex 1 0 0"), 12, "vertex 1 nan 0");
   CheckRefused(Write("nan.stl", nan), "coordinate y is nan, not a finite number", vtkErrorCode::FileFormatError);
