@@ -36,12 +36,12 @@
  *   L gives texture coordinate indices, but the file has no texture
  *   coordinates (vt) ..."; for a .vtp file whose Points array has other
  *   than 3 components (which VTK 9.2 would read and leak), "piece P: the
- *   Points array has N components;
- *   points have 3"; for a .vtp file announcing more than an array's data
- *   holds (VTK 9.2 would allocate for the announced size), e.g. "piece P:
- *   the Points array must hold V values (T tuples of 3 components), but its
- *   data holds at most M", "piece P: the Polys offsets end at E, so the
- *   connectivity array must hold E values, but its data holds at most M" (see
+ *   Points array has N components; points have 3"; for a .vtp file
+ *   announcing more than an array's data holds (VTK 9.2 would allocate for
+ *   the announced size), e.g. "piece P: the Points array must hold V values
+ *   (T tuples of 3 components), but its data holds at most M", "piece P:
+ *   the Polys offsets end at E, so the connectivity array must hold E
+ *   values, but its data holds at most M" (see
  *   vtkMeshSegXMLPolyDataReader); for a legacy .vtk file a section
  *   announcing more than the rest of the file holds (VTK 9.2 would allocate
  *   for it), e.g. "POINTS N float needs V values, but the B bytes left in the
