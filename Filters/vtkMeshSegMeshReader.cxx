@@ -80,8 +80,9 @@ std::string BinarySTLProblem(const std::string& path)
 }
 
 /// Why VTK 9.2's vtkOBJReader must not read `path`, or an empty string: it
-/// crashes (SIGSEGV) on faces with texture coordinate indices ("f 1/1 ...")
-/// in a file without texture coordinates ("vt").
+/// crashes (SIGSEGV) on faces with texture coordinate indices ("f 1/1 ...",
+/// even an empty one, "f 1/ ...") in a file without texture coordinates
+/// ("vt").
 std::string OBJTextureProblem(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
@@ -118,8 +119,9 @@ std::string OBJTextureProblem(const std::string& path)
     for (std::string vertex = word(); command == "f" && textured == 0 && !vertex.empty();
          vertex = word())
     {
+      // Its texture part: anything after a first '/' but a second '/'.
       const auto slash = vertex.find('/');
-      if (slash != std::string::npos && slash + 1 < vertex.size() && vertex[slash + 1] != '/')
+      if (slash != std::string::npos && (slash + 1 == vertex.size() || vertex[slash + 1] != '/'))
       {
         textured = number;
       }

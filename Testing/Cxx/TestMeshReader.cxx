@@ -140,6 +140,11 @@ int TestMeshReader(int, char*[])
   CheckRefused(Write("texture.obj", textured),
     "the face at line 5 gives texture coordinate indices, but the file has no texture coordinates (vt)",
     vtkErrorCode::FileFormatError);
+  std::string emptyTexture = textured;
+  emptyTexture.replace(emptyTexture.find("f 1/1 3/1 2/1"), 13, "f 1 3/ 2");
+  CheckRefused(Write("empty-texture.obj", emptyTexture),
+    "the face at line 5 gives texture coordinate indices, but the file has no texture coordinates (vt)",
+    vtkErrorCode::FileFormatError);
   {
     vtkNew<vtkMeshSegMeshReader> reader;
     const Errors errors = Read(reader, Write("texture-coordinates.obj", "vt 0 0\n" + textured));
