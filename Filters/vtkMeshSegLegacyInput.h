@@ -44,14 +44,18 @@ public:
   /// Whether ReadArray knows legacy type `type` (any case).
   static bool IsKnownType(const std::string& type);
 
+  /// Refuses `what`, which VTK wants as numbers, of a string or variant
+  /// type `type`: it reads such an array, cannot use it, and leaks it.
+  bool CheckNumeric(const std::string& what, const std::string& type);
+
   /// Whether the file's data is binary.
   bool IsBinary() const { return this->Binary; }
 
   /// Passes over the data of `tuples` tuples of `components` values of legacy
   /// type `type` (as ReadArray reads them, with their metadata when
   /// `metadata`). `what` names the section in Problem.
-  bool SkipArray(const std::string& what, long long tuples, long long components, const std::string& type,
-    bool metadata = true);
+  bool SkipArray(const std::string& what, long long tuples, long long components,
+    const std::string& type, bool metadata = true);
 
   /// Passes over the `size` ints of cells in the layout of file versions
   /// before 5 (a point count, then the points, a cell), refusing a count

@@ -21,8 +21,8 @@ using vtkMeshSegLegacyTypes::StartsWith;
 
 std::string Upper(std::string text)
 {
-  std::transform(
-    text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  std::transform(text.begin(), text.end(), text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   return text;
 }
 
@@ -71,8 +71,8 @@ public:
         {
           if (this->Input.Problem.empty())
           {
-            this->Input.Refuse(
-              "its dataset's FIELD cannot be read, and VTK 9.2's vtkPolyDataReader crashes on such a field");
+            this->Input.Refuse("its dataset's FIELD cannot be read, and VTK 9.2's "
+                               "vtkPolyDataReader crashes on such a field");
           }
           return false;
         }
@@ -81,9 +81,13 @@ public:
       {
         // Past points of a type it does not know, VTK reads on: their data
         // as keywords.
-        if (!this->Input.Number(points) || !this->Input.Word(type) ||
-          (vtkMeshSegLegacyInput::IsKnownType(type) &&
-            !this->Input.SkipArray("POINTS " + std::to_string(points) + " " + type, points, 3, type)))
+        if (!this->Input.Number(points) || !this->Input.Word(type))
+        {
+          return false;
+        }
+        const std::string what = "POINTS " + std::to_string(points) + " " + type;
+        if (vtkMeshSegLegacyInput::IsKnownType(type) &&
+          (!this->Input.CheckNumeric(what, type) || !this->Input.SkipArray(what, points, 3, type)))
         {
           return false;
         }
@@ -157,20 +161,28 @@ private:
     }
     for (int a = 0; a < arrays; ++a)
     {
+      // VTK reads an array's name, sizes and type unchecked, and past one
+      // that fails, reads the array with what it had: a stale type, and a
+      // size of 0 or the largest.
+      const std::string header = "the header of array " + std::to_string(a) + " of FIELD " + name +
+        " does not read, and VTK 9.2 reads on with what it failed to read";
       std::string array;
       long long components = 0;
       long long tuples = 0;
       std::string type;
       if (!this->Input.Word(array))
       {
-        return false;
+        return this->Input.Refuse(header);
       }
       if (array == "NULL_ARRAY")
       {
         continue;
       }
-      if (!this->Input.Number(components) || !this->Input.Number(tuples) || !this->Input.Word(type) ||
-        !this->Input.SkipArray("FIELD " + name + " array " + array, tuples, components, type))
+      if (!this->Input.Number(components) || !this->Input.Number(tuples) || !this->Input.Word(type))
+      {
+        return this->Input.Refuse(header);
+      }
+      if (!this->Input.SkipArray("FIELD " + name + " array " + array, tuples, components, type))
       {
         return false;
       }
@@ -189,8 +201,9 @@ private:
     // thousands, where files written by VTK have two.
     if (depth > 256)
     {
-      return this->Input.Refuse("the file switches between POINT_DATA and CELL_DATA more than 256 times, and VTK "
-                                "9.2's vtkPolyDataReader reads each switch a call deeper, until its stack overflows");
+      return this->Input.Refuse(
+        "the file switches between POINT_DATA and CELL_DATA more than 256 times, and VTK "
+        "9.2's vtkPolyDataReader reads each switch a call deeper, until its stack overflows");
     }
     std::string word;
     while (this->Input.LowerWord(word))
@@ -260,14 +273,18 @@ private:
     if (colours)
     {
       return this->Input.Number(components) &&
-        this->Input.SkipArray(what, count, components, this->Input.IsBinary() ? "unsigned_char" : "float");
+        this->Input.SkipArray(
+          what, count, components, this->Input.IsBinary() ? "unsigned_char" : "float");
     }
     if (coordinates && (!this->Input.Number(components) || components < 1 || components > 3))
     {
       return false;
     }
+    // Pedigree ids and edge flags may be strings; the others must be numbers.
     std::string type;
-    return this->Input.Word(type) && this->Input.SkipArray(what, count, components, type);
+    const bool anyType = StartsWith(word, "pedigree_ids") || StartsWith(word, "edge_flags");
+    return this->Input.Word(type) && (anyType || this->Input.CheckNumeric(what, type)) &&
+      this->Input.SkipArray(what, count, components, type);
   }
 
   /// SCALARS NAME TYPE [COMPONENTS] LOOKUP_TABLE TABLE and its data.
@@ -291,7 +308,7 @@ private:
     }
     std::string table;
     return key == "lookup_table" && this->Input.Word(table) &&
-      this->Input.SkipArray(what, count, components, type);
+      this->Input.CheckNumeric(what, type) && this->Input.SkipArray(what, count, components, type);
   }
 
 public:
@@ -327,7 +344,8 @@ Walk Check(const std::string& path)
   {
     return walk;
   }
-  std::transform(type.begin(), type.end(), type.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(
+    type.begin(), type.end(), type.begin(), [](unsigned char c) { return std::tolower(c); });
   if (!StartsWith(type, "ascii") && !StartsWith(type, "binary"))
   {
     return walk;
