@@ -34,6 +34,7 @@ set(meshseg_core_sources
   RegionGraph.cxx
   SampleSeeds.cxx
   SegmentHierarchy.cxx
+  BoundaryWidening.cxx
   SegmentAssignment.cxx
   Seeds.cxx
   Segmenter.cxx

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshseg/SegmentHierarchy.h"
 
+#include "meshseg/BoundaryWidening.h"
 #include "meshseg/FaceLabels.h"
 #include "meshseg/RegionGraph.h"
 
@@ -229,13 +230,16 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
 
 /**
  * The neighbouring pair of least score (see SegmentHierarchy.h); false when
- * no pair is left. With `bySize`, the pair of least score times the square
- * root of the smaller segment's share of its component's area instead.
+ * no pair is left. With `widening` (past the automatic cut), the pair of
+ * least score times the square root of the smaller segment's share of its
+ * component's area instead, and a cut across a thin part is no neck.
  */
 bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
-  const std::vector<double>& componentArea, double neckRatio, double convexWeight, bool bySize, Index& a,
-  Index& b, double& score)
+  const std::vector<double>& componentArea, double neckRatio, double convexWeight, BoundaryWidening* widening,
+  Index& a, Index& b, double& score)
 {
+  const bool bySize = widening != nullptr;
+  const BoundaryWidening::RegionOf region = [&graph](Index x) { return graph.Find(x); };
   a = -1;
   double least = 0.0;
   for (Index p = 0; p < static_cast<Index>(area.size()); ++p)
@@ -263,7 +267,8 @@ bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
       const bool fewConcave = l.LocalConcavity <= 0.0 ||
         (l.LocalConcavity <= NeckConcaveShare * l.LocalBend && l.Concavity <= NeckConcaveShare * l.Bend);
       const bool smoothConvex = fewConcave && l.LocalBend <= NeckSmoothBend * l.Length;
-      const bool neck = l.Length < neckRatio * std::sqrt(smaller) && !smoothConvex;
+      const bool narrow = l.Length < neckRatio * std::sqrt(smaller) && !smoothConvex;
+      const bool neck = narrow && !(widening && widening->Wider(p, l.To, l.Length, region) < ThinPartWidening);
       const bool contact = !neck && l.Length < ContactRatio * std::sqrt(smaller);
       // The convex offset (MergeConvexWeight) is for bends that are
       // smooth, concave at the reach but not next to the boundary (across a
@@ -351,6 +356,7 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
   std::vector<RegionBoundary> boundaries =
     FineBoundaries(topo, V, fine, segmentComponentArea, options.MergeBendRadius, progress, convexBend);
   graph.Build(boundaries);
+  BoundaryWidening widening(topo, V, fine.FaceLabels);
 
   std::vector<SegmentMerge> order;
   automaticMerges = -1;
@@ -369,7 +375,7 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
       // Past the automatic cut, small parts merge first (see the header).
       const bool pastAutomatic = automaticMerges >= 0;
       if (!LeastScorePair(graph, area, segmentComponentArea, options.MergeNeckRatio, options.MergeConvexWeight,
-            pastAutomatic, a, b, score))
+            pastAutomatic ? &widening : nullptr, a, b, score))
       {
         break;
       }
@@ -381,8 +387,8 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
         if (!HollowSegment(graph, area, convexBend, hollow, a, b, score))
         {
           automaticMerges = static_cast<Index>(order.size());
-          LeastScorePair(graph, area, segmentComponentArea, options.MergeNeckRatio, options.MergeConvexWeight, true, a,
-            b, score);
+          LeastScorePair(graph, area, segmentComponentArea, options.MergeNeckRatio, options.MergeConvexWeight,
+            &widening, a, b, score);
         }
       }
       // The larger segment absorbs the smaller (ties: the smaller id stays).
@@ -401,6 +407,8 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
       }
     }
     graph.Merge(m.From, m.Into);
+    widening.Forget(m.Into);
+    widening.Forget(m.From);
     area[m.Into] += area[m.From];
     area[m.From] = 0.0;
     order.push_back(m);

@@ -23,7 +23,8 @@ set(meshseg_core_tests
   TestSmoothing
   TestBenchmarkLibrary
   TestTopology
-  TestTriangulationInvariance)
+  TestTriangulationInvariance
+  TestMergeOrder)
 foreach (_t IN LISTS meshseg_core_tests)
   add_executable(MeshSegCore${_t} ${_t}.cxx)
   target_link_libraries(MeshSegCore${_t} PRIVATE MeshSegCore MeshSegTestSupport

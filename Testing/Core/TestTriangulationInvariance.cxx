@@ -4,9 +4,7 @@
 // defaults under other triangulations of the same surface (every face split
 // 1-to-4; edges of flat quads flipped at random; a finer mesh of the same
 // solids) give the same parts: 1 - RI at most 0.02 between the labels of a
-// triangulation and those of the first, carried over by nearest face. And
-// the merge order: asked for fewer segments, patches of one body merge
-// before its limbs do.
+// triangulation and those of the first, carried over by nearest face.
 #include "meshseg/Pipeline.h"
 #include "meshseg/SegmentationMetrics.h"
 
@@ -76,17 +74,6 @@ void ExpectSameParts(const std::string& shape, const Mesh& first, const std::vec
   }
 }
 
-/// The solids of `parts` meshed by marching tetrahedra at cell size `h`.
-Mesh SolidsAt(const PartDistances& parts, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double h)
-{
-  return MarchingTetrahedra(
-    [&](const Eigen::Vector3d& p) {
-      const std::vector<double> d = parts(p);
-      return *std::min_element(d.begin(), d.end());
-    },
-    lo, hi, h);
-}
-
 std::vector<std::pair<std::string, Mesh>> OtherTriangulations(const Mesh& m)
 {
   return { { "split 1-to-4", SubdivideMidpoint(m) }, { "flat edges flipped", RandomEdgeFlips(m, 0.5, 0.2, 11) } };
@@ -121,7 +108,7 @@ TEST(TriangulationInvariance, DISABLED_ToyAnimal)
   ExpectSameParts("toy animal", animal, others);
 }
 
-TEST(TriangulationInvariance, DISABLED_Cup)
+TEST(TriangulationInvariance, Cup)
 {
   Mesh cup;
   ASSERT_TRUE(LoadOFF(RepositoryDataFile("cup.off"), cup));
@@ -136,47 +123,4 @@ TEST(TriangulationInvariance, DISABLED_SphereWithArms)
   auto others = OtherTriangulations(coarse.M);
   others.emplace_back("finer icosphere", SphereWithArms(5, 5).M);
   ExpectSameParts("sphere with 5 arms", coarse.M, others);
-}
-
-namespace
-{
-/// A smooth convex body with shallow bumps (an ellipsoid lifted by eight
-/// Gaussian bumps of a tenth of its smallest radius) and four limbs.
-std::vector<double> BumpyBodyWithLimbs(const Eigen::Vector3d& p)
-{
-  const Eigen::Vector3d radii(1.3, 0.8, 0.6);
-  double body = Ellipsoid(p, Eigen::Vector3d::Zero(), radii);
-  for (int i = 0; i < 8; ++i)
-  {
-    const double phi = 0.8 * i + 0.3, z = 0.7 * std::sin(1.7 * i);
-    const Eigen::Vector3d c(radii.x() * std::cos(phi) * std::sqrt(1 - z * z),
-      radii.y() * std::sin(phi) * std::sqrt(1 - z * z), radii.z() * z);
-    body -= 0.06 * std::exp(-(p - c).squaredNorm() / 0.08);
-  }
-  std::vector<double> d{ body };
-  for (double sx : { -0.7, 0.7 })
-  {
-    for (double sy : { -0.45, 0.45 })
-    {
-      d.push_back(CapsuleSdf(p, { sx, sy, -0.3 }, { 1.2 * sx, 1.6 * sy, -1.5 }, 0.16));
-    }
-  }
-  return d;
-}
-} // namespace
-
-// Merge order: asked for five segments, the body with its bumps is one
-// segment and each limb one (the body's patches merge before any limb).
-TEST(MergeOrder, BumpyBodyAndFourLimbsAtFive)
-{
-  const Mesh m = SolidsAt(BumpyBodyWithLimbs, { -1.6, -1.3, -1.8 }, { 1.6, 1.3, 0.8 }, 0.06);
-  const std::vector<int> truth = TruthLabels(m, BumpyBodyWithLimbs);
-  PipelineOptions five;
-  five.Segmentation.NumberOfSegments = 5;
-  const PipelineResult r = RunPipeline(m.V, m.F, five);
-  const double error = RandError(m, r.Segmentation.FaceLabels, truth);
-  std::cout << "bumpy body with four limbs (" << m.F.rows() << " faces) at 5 segments: 1 - RI " << error << "\n";
-  EXPECT_EQ(r.Segmentation.NumberOfSegments, 5);
-  EXPECT_TRUE(PartsInDistinctSegments(r.Segmentation.FaceLabels, truth));
-  EXPECT_LE(error, 0.05);
 }

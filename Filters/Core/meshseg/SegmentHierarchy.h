@@ -51,7 +51,11 @@
  *  4. past the automatic cut, the pair of least score times the square
  *     root of the smaller segment's share of its component's area: for
  *     fewer segments than the automatic count, small parts join their
- *     neighbours before large ones do.
+ *     neighbours before large ones do. And a narrow boundary across which
+ *     the surface widens on neither side (BoundaryWidening.h, below
+ *     ThinPartWidening), a cut across a tentacle or a leg, is no neck
+ *     there: the pieces of a thin part merge before the part joins the
+ *     body.
  * Only segments that share a mesh edge between their faces are neighbours,
  * so every union of fine segments is face-connected.
  */
@@ -73,6 +77,18 @@ namespace meshseg
 /// (at most pi) and every MergeConcavityThreshold (at most 3.2 in the
 /// filters), so that necks merge last and never in the automatic cut.
 constexpr double NeckPenalty = 4.0;
+
+/**
+ * Past the automatic cut, a neck whose wider side widens less than this
+ * (BoundaryWidening.h; a tube reads about 1, a body around a limb about 2)
+ * is a cut across a thin part, and no neck. Without it, asked for the
+ * humans' count, an octopus's tentacles, each curled and cut in pieces
+ * whose cuts all read as necks, joined the body before their pieces joined
+ * each other. Only past the automatic cut: there it orders merges that
+ * are asked for, while in the automatic cut it would merge the rims and
+ * temples of glasses, all tubes, into one piece.
+ */
+constexpr double ThinPartWidening = 1.1;
 
 /**
  * A short boundary with no concave edge and a length-weighted mean bend of

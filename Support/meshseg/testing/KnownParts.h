@@ -62,6 +62,18 @@ inline std::vector<double> CupParts(const Eigen::Vector3d& p)
   return { std::min(wall, bottom), handle };
 }
 
+/// The union of the solids of `parts` meshed by marching tetrahedra at cell
+/// size `h` over the box [lo, hi].
+inline Mesh SolidsAt(const PartDistances& parts, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double h)
+{
+  return MarchingTetrahedra(
+    [&parts](const Eigen::Vector3d& p) {
+      const std::vector<double> d = parts(p);
+      return *std::min_element(d.begin(), d.end());
+    },
+    lo, hi, h);
+}
+
 /// Each face's part: the one whose surface is nearest to the face's centre.
 inline std::vector<int> TruthLabels(const Mesh& m, const PartDistances& parts)
 {

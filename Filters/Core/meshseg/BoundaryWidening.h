@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file BoundaryWidening.h
+ * @brief How much the surface widens away from the boundary between two
+ *        regions of a labelled mesh. A side's widening is the area of the
+ *        faces reached from the boundary without crossing into the other
+ *        region, within a reach of the boundary, against the boundary's
+ *        length times that reach; the reach is the boundary's length over
+ *        pi, the diameter of a circle that long. A cut across a tube reads
+ *        about 1 on either side (a strip as long as the cut), and less
+ *        where the tube ends within the reach; where a limb meets a body,
+ *        the body's side reads about 2 (an annulus around the limb). The
+ *        merge hierarchy (SegmentHierarchy.h) uses it to tell a cut across
+ *        a thin part from a narrow junction.
+ */
+#ifndef meshseg_BoundaryWidening_h
+#define meshseg_BoundaryWidening_h
+
+#include "meshseg/Topology.h"
+#include "meshseg/Types.h"
+
+#include <functional>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace meshseg
+{
+
+class BoundaryWidening
+{
+public:
+  /// The representative region of a fine label (the merge's union-find).
+  using RegionOf = std::function<Index(Index)>;
+
+  /**
+   * @param topo        the mesh topology.
+   * @param V           the vertex positions.
+   * @param faceLabels  the fine label of each face.
+   * Both are referenced, not copied, and must outlive this object.
+   */
+  BoundaryWidening(const TriMeshTopology& topo, const Points& V, const std::vector<Index>& faceLabels);
+
+  /**
+   * The larger of the two sides' widenings of the boundary between regions
+   * `p` and `q` (unions of fine labels, by `region`), `length` long.
+   * Measured once per pair until Forget is called for either region.
+   */
+  double Wider(Index p, Index q, double length, const RegionOf& region);
+
+  /// Drops what was measured for pairs with `region`, which has changed.
+  void Forget(Index region);
+
+private:
+  double SideArea(const std::vector<Index>& edges, Index side, Index other, double reach, const RegionOf& region);
+
+  const TriMeshTopology& Topo;
+  const Points& V;
+  const std::vector<Index>& FaceLabels;
+  Points Centroids;                 ///< of each face, made at the first measurement
+  /// The mesh edges between faces of two fine labels, by the pair.
+  std::map<std::pair<Index, Index>, std::vector<Index>> FinePairEdges;
+  std::vector<Index> Stamp;         ///< per face: the walk that took it
+  Index Walk = 0;
+  std::map<std::pair<Index, Index>, double> Measured;
+};
+
+} // namespace meshseg
+
+#endif
