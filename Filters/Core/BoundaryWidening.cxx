@@ -14,7 +14,7 @@ BoundaryWidening::BoundaryWidening(const TriMeshTopology& topo, const Points& V,
 {
 }
 
-double BoundaryWidening::Wider(Index p, Index q, double length, const RegionOf& region)
+bool BoundaryWidening::Thin(Index p, Index q, double length, double widening, const RegionOf& region)
 {
   const std::pair<Index, Index> key = std::minmax(p, q);
   const auto known = this->Measured.find(key);
@@ -24,14 +24,7 @@ double BoundaryWidening::Wider(Index p, Index q, double length, const RegionOf& 
   }
   if (this->Stamp.empty())
   {
-    // Only exact counts below the automatic one ask, so the faces are
-    // gathered at the first question, not for every hierarchy.
-    const Triangles& F = this->Topo.OrientedFaces();
-    this->Centroids.resize(this->Topo.NumFaces(), 3);
-    for (Index f = 0; f < this->Topo.NumFaces(); ++f)
-    {
-      this->Centroids.row(f) = (this->V.row(F(f, 0)) + this->V.row(F(f, 1)) + this->V.row(F(f, 2))) / 3.0;
-    }
+    // Gathered at the first question: the automatic cut asks none.
     for (Index e = 0; e < this->Topo.NumEdges(); ++e)
     {
       const IndexRange ef = this->Topo.EdgeFaces(e);
@@ -46,6 +39,8 @@ double BoundaryWidening::Wider(Index p, Index q, double length, const RegionOf& 
       }
     }
     this->Stamp.assign(static_cast<std::size_t>(this->Topo.NumFaces()), -1);
+    const Index labels = this->FaceLabels.empty() ? 0 : *std::max_element(this->FaceLabels.begin(), this->FaceLabels.end()) + 1;
+    this->Regions.assign(static_cast<std::size_t>(std::max<Index>(labels, 0)), -1);
   }
   std::vector<Index> edges;
   for (const auto& [pair, pairEdges] : this->FinePairEdges)
@@ -56,15 +51,17 @@ double BoundaryWidening::Wider(Index p, Index q, double length, const RegionOf& 
       edges.insert(edges.end(), pairEdges.begin(), pairEdges.end());
     }
   }
-  const double reach = length / M_PI;
-  double wider = 0.0;
-  if (reach > 0.0)
+  // Each fine label's region, looked up once for the walks below.
+  for (std::size_t label = 0; label < this->Regions.size(); ++label)
   {
-    wider = std::max(this->SideArea(edges, p, q, reach, region), this->SideArea(edges, q, p, reach, region)) /
-      (length * reach);
+    this->Regions[label] = region(static_cast<Index>(label));
   }
-  this->Measured[key] = wider;
-  return wider;
+  const double reach = length / M_PI;
+  const double limit = widening * length * reach;
+  const bool thin = reach > 0.0 && this->SideArea(edges, p, q, reach, limit) < limit &&
+    this->SideArea(edges, q, p, reach, limit) < limit;
+  this->Measured[key] = thin;
+  return thin;
 }
 
 void BoundaryWidening::Forget(Index region)
@@ -76,12 +73,12 @@ void BoundaryWidening::Forget(Index region)
 }
 
 double BoundaryWidening::SideArea(
-  const std::vector<Index>& edges, Index side, Index other, double reach, const RegionOf& region)
+  const std::vector<Index>& edges, Index side, Index other, double reach, double limit)
 {
   // A breadth-first walk from the side's faces at the boundary through
   // every face not of the other region, each face carrying the boundary
   // point it was reached from: the distance to that point stands for the
-  // distance to the boundary.
+  // distance to the boundary. It stops once the area reaches `limit`.
   const Index walk = this->Walk++;
   std::vector<Index> faces;
   std::vector<Eigen::RowVector3d> from;
@@ -91,7 +88,7 @@ double BoundaryWidening::SideArea(
     const Eigen::RowVector3d middle = 0.5 * (this->V.row(ev[0]) + this->V.row(ev[1]));
     for (Index f : this->Topo.EdgeFaces(e))
     {
-      if (this->Stamp[f] != walk && region(this->FaceLabels[f]) == side)
+      if (this->Stamp[f] != walk && this->Regions[this->FaceLabels[f]] == side)
       {
         this->Stamp[f] = walk;
         faces.push_back(f);
@@ -99,9 +96,13 @@ double BoundaryWidening::SideArea(
       }
     }
   }
+  const Triangles& F = this->Topo.OrientedFaces();
+  const auto centroid = [&](Index f) {
+    return ((this->V.row(F(f, 0)) + this->V.row(F(f, 1)) + this->V.row(F(f, 2))) / 3.0).eval();
+  };
   const double r2 = reach * reach;
   double area = 0.0;
-  for (std::size_t next = 0; next < faces.size(); ++next)
+  for (std::size_t next = 0; next < faces.size() && area < limit; ++next)
   {
     const Index f = faces[next];
     area += this->Topo.FaceAreas()[f];
@@ -109,8 +110,8 @@ double BoundaryWidening::SideArea(
     {
       for (Index g : this->Topo.EdgeFaces(this->Topo.FaceEdge(f, k)))
       {
-        if (this->Stamp[g] != walk && region(this->FaceLabels[g]) != other &&
-          (this->Centroids.row(g) - from[next]).squaredNorm() <= r2)
+        if (this->Stamp[g] != walk && this->Regions[this->FaceLabels[g]] != other &&
+          (centroid(g) - from[next]).squaredNorm() <= r2)
         {
           this->Stamp[g] = walk;
           faces.push_back(g);

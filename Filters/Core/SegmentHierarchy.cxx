@@ -268,8 +268,6 @@ bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
         (l.LocalConcavity <= NeckConcaveShare * l.LocalBend && l.Concavity <= NeckConcaveShare * l.Bend);
       const bool smoothConvex = fewConcave && l.LocalBend <= NeckSmoothBend * l.Length;
       const bool narrow = l.Length < neckRatio * std::sqrt(smaller) && !smoothConvex;
-      const bool neck = narrow && !(widening && widening->Wider(p, l.To, l.Length, region) < ThinPartWidening);
-      const bool contact = !neck && l.Length < ContactRatio * std::sqrt(smaller);
       // The convex offset (MergeConvexWeight) is for bends that are
       // smooth, concave at the reach but not next to the boundary (across a
       // curved handle); a crease, as concave next to the boundary as at the
@@ -279,9 +277,24 @@ bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
       // merged a tube's pieces across the mitre before the tube's own.
       const double convex = std::min(l.Bend - l.Concavity, l.Concavity);
       const double sharpness = l.Concavity > 0.0 ? std::clamp(l.LocalConcavity / l.Concavity, 0.0, 1.0) : 0.0;
-      const double value = (l.Concavity - convexWeight * (1.0 - sharpness) * convex) / l.Length + (neck ? NeckPenalty : 0.0) +
-        (contact ? ContactPenalty : 0.0);
-      const double key = bySize && componentArea[p] > 0.0 ? value * std::sqrt(smaller / componentArea[p]) : value;
+      const double concavity = (l.Concavity - convexWeight * (1.0 - sharpness) * convex) / l.Length;
+      const bool contact = l.Length < ContactRatio * std::sqrt(smaller);
+      const auto keyOf = [&](double value) {
+        return bySize && componentArea[p] > 0.0 ? value * std::sqrt(smaller / componentArea[p]) : value;
+      };
+      double value = narrow ? concavity + NeckPenalty : concavity + (contact ? ContactPenalty : 0.0);
+      if (narrow && widening)
+      {
+        // Whether the surface widens is asked only where the answer can
+        // make this pair the least: a walk per pair and merge was a few
+        // percent of the time on millions of faces.
+        const double thin = concavity + (contact ? ContactPenalty : 0.0);
+        if ((a < 0 || keyOf(thin) <= least) && widening->Thin(p, l.To, l.Length, ThinPartWidening, region))
+        {
+          value = thin;
+        }
+      }
+      const double key = keyOf(value);
       // Ties by region ids, not by the order of the links (which follows
       // the edge numbering, and so the vertex order of the faces).
       if (a < 0 || key < least || (key == least && p == a && l.To < b))

@@ -94,7 +94,7 @@ std::vector<double> BodyWithCurledTentacles(const Eigen::Vector3d& p)
 // automatic count cuts the tentacles in pieces, and every cut across a
 // curled tube is as narrow as a neck: before thin parts were told from
 // necks (SegmentHierarchy.h, ThinPartWidening), the tentacles joined the
-// body at five segments while their pieces stayed apart (1 - RI 0.17).
+// body at five segments while their pieces stayed apart.
 TEST(MergeOrder, CurledTentaclesAtFive)
 {
   const Mesh m = SolidsAt(BodyWithCurledTentacles, { -3.6, -3.6, -2.6 }, { 3.6, 3.6, 0.9 }, 0.05);

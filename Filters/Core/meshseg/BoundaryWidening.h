@@ -42,27 +42,29 @@ public:
   BoundaryWidening(const TriMeshTopology& topo, const Points& V, const std::vector<Index>& faceLabels);
 
   /**
-   * The larger of the two sides' widenings of the boundary between regions
-   * `p` and `q` (unions of fine labels, by `region`), `length` long.
-   * Measured once per pair until Forget is called for either region.
+   * Whether the boundary between regions `p` and `q` (unions of fine
+   * labels, by `region`), `length` long, crosses a thin part: neither side
+   * widens by `widening` or more. Measured once per pair until Forget is
+   * called for either region.
    */
-  double Wider(Index p, Index q, double length, const RegionOf& region);
+  bool Thin(Index p, Index q, double length, double widening, const RegionOf& region);
 
   /// Drops what was measured for pairs with `region`, which has changed.
   void Forget(Index region);
 
 private:
-  double SideArea(const std::vector<Index>& edges, Index side, Index other, double reach, const RegionOf& region);
+  /// The area of a side's faces within `reach`, or at least `limit`.
+  double SideArea(const std::vector<Index>& edges, Index side, Index other, double reach, double limit);
 
   const TriMeshTopology& Topo;
   const Points& V;
   const std::vector<Index>& FaceLabels;
-  Points Centroids;                 ///< of each face, made at the first measurement
   /// The mesh edges between faces of two fine labels, by the pair.
   std::map<std::pair<Index, Index>, std::vector<Index>> FinePairEdges;
   std::vector<Index> Stamp;         ///< per face: the walk that took it
+  std::vector<Index> Regions;       ///< per fine label: its region, for the walks
   Index Walk = 0;
-  std::map<std::pair<Index, Index>, double> Measured;
+  std::map<std::pair<Index, Index>, bool> Measured;
 };
 
 } // namespace meshseg
