@@ -13,6 +13,11 @@ add_executable(MeshSegBenchGeometry BenchGeometry.cxx)
 target_link_libraries(MeshSegBenchGeometry PRIVATE
   MeshSeg::Filters MeshSegCore MeshSegTestSupport VTK::FiltersModeling VTK::CommonDataModel benchmark::benchmark)
 
+# Reading a 2M-face binary PLY: vtkMeshSegPLYReader against vtkPLYReader.
+add_executable(MeshSegBenchReadPLY BenchReadPLY.cxx)
+target_link_libraries(MeshSegBenchReadPLY PRIVATE
+  MeshSeg::Filters VTK::IOPLY VTK::FiltersSources VTK::CommonDataModel benchmark::benchmark)
+
 # The one-shot filter re-executed for a new NumberOfSegments only (the
 # ParaView slider): the cut of the cached hierarchy, against a full run.
 add_executable(MeshSegBenchSegmentCount BenchSegmentCount.cxx)
