@@ -7,14 +7,17 @@
 namespace meshseg
 {
 
-BoundaryWidening::BoundaryWidening(const TriMeshTopology& topo, const Points& V, const std::vector<Index>& faceLabels)
+BoundaryWidening::BoundaryWidening(const TriMeshTopology& topo, const Points& V, const std::vector<Index>& faceLabels,
+  Index labels, double widening)
   : Topo(topo)
   , V(V)
   , FaceLabels(faceLabels)
+  , Widening(widening)
+  , Regions(static_cast<std::size_t>(labels), -1)
 {
 }
 
-bool BoundaryWidening::Thin(Index p, Index q, double length, double widening, const RegionOf& region)
+bool BoundaryWidening::Thin(Index p, Index q, double length, const RegionOf& region)
 {
   const std::pair<Index, Index> key = std::minmax(p, q);
   const auto known = this->Measured.find(key);
@@ -39,25 +42,23 @@ bool BoundaryWidening::Thin(Index p, Index q, double length, double widening, co
       }
     }
     this->Stamp.assign(static_cast<std::size_t>(this->Topo.NumFaces()), -1);
-    const Index labels = this->FaceLabels.empty() ? 0 : *std::max_element(this->FaceLabels.begin(), this->FaceLabels.end()) + 1;
-    this->Regions.assign(static_cast<std::size_t>(std::max<Index>(labels, 0)), -1);
+  }
+  // Each fine label's region, looked up once for what follows.
+  for (std::size_t label = 0; label < this->Regions.size(); ++label)
+  {
+    this->Regions[label] = region(static_cast<Index>(label));
   }
   std::vector<Index> edges;
   for (const auto& [pair, pairEdges] : this->FinePairEdges)
   {
-    const Index a = region(pair.first), b = region(pair.second);
+    const Index a = this->Regions[pair.first], b = this->Regions[pair.second];
     if ((a == p && b == q) || (a == q && b == p))
     {
       edges.insert(edges.end(), pairEdges.begin(), pairEdges.end());
     }
   }
-  // Each fine label's region, looked up once for the walks below.
-  for (std::size_t label = 0; label < this->Regions.size(); ++label)
-  {
-    this->Regions[label] = region(static_cast<Index>(label));
-  }
   const double reach = length / M_PI;
-  const double limit = widening * length * reach;
+  const double limit = this->Widening * length * reach;
   const bool thin = reach > 0.0 && this->SideArea(edges, p, q, reach, limit) < limit &&
     this->SideArea(edges, q, p, reach, limit) < limit;
   this->Measured[key] = thin;

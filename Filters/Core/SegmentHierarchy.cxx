@@ -289,7 +289,7 @@ bool LeastScorePair(RegionGraph& graph, const std::vector<double>& area,
         // make this pair the least: a walk per pair and merge was a few
         // percent of the time on millions of faces.
         const double thin = concavity + (contact ? ContactPenalty : 0.0);
-        if ((a < 0 || keyOf(thin) <= least) && widening->Thin(p, l.To, l.Length, ThinPartWidening, region))
+        if ((a < 0 || keyOf(thin) <= least) && widening->Thin(p, l.To, l.Length, region))
         {
           value = thin;
         }
@@ -369,7 +369,7 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
   std::vector<RegionBoundary> boundaries =
     FineBoundaries(topo, V, fine, segmentComponentArea, options.MergeBendRadius, progress, convexBend);
   graph.Build(boundaries);
-  BoundaryWidening widening(topo, V, fine.FaceLabels);
+  BoundaryWidening widening(topo, V, fine.FaceLabels, n, ThinPartWidening);
 
   std::vector<SegmentMerge> order;
   automaticMerges = -1;

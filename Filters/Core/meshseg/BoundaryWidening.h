@@ -36,18 +36,23 @@ public:
   /**
    * @param topo        the mesh topology.
    * @param V           the vertex positions.
-   * @param faceLabels  the fine label of each face.
-   * Both are referenced, not copied, and must outlive this object.
+   * @param faceLabels  the fine label of each face, in 0..labels - 1.
+   * @param labels      the number of fine labels.
+   * @param widening    the widening a side must reach for the boundary
+   *                    not to be thin.
+   * topo, V and faceLabels are referenced, not copied, and must outlive
+   * this object.
    */
-  BoundaryWidening(const TriMeshTopology& topo, const Points& V, const std::vector<Index>& faceLabels);
+  BoundaryWidening(const TriMeshTopology& topo, const Points& V, const std::vector<Index>& faceLabels, Index labels,
+    double widening);
 
   /**
    * Whether the boundary between regions `p` and `q` (unions of fine
    * labels, by `region`), `length` long, crosses a thin part: neither side
-   * widens by `widening` or more. Measured once per pair until Forget is
-   * called for either region.
+   * widens by the constructor's `widening` or more. Measured once per pair
+   * until Forget is called for either region.
    */
-  bool Thin(Index p, Index q, double length, double widening, const RegionOf& region);
+  bool Thin(Index p, Index q, double length, const RegionOf& region);
 
   /// Drops what was measured for pairs with `region`, which has changed.
   void Forget(Index region);
@@ -59,6 +64,7 @@ private:
   const TriMeshTopology& Topo;
   const Points& V;
   const std::vector<Index>& FaceLabels;
+  double Widening;
   /// The mesh edges between faces of two fine labels, by the pair.
   std::map<std::pair<Index, Index>, std::vector<Index>> FinePairEdges;
   std::vector<Index> Stamp;         ///< per face: the walk that took it
