@@ -29,6 +29,7 @@ set(meshseg_core_sources
   LongEdgeRefinement.cxx
   MaxFlow.cxx
   OFFFile.cxx
+  Parallel.cxx
   Pipeline.cxx
   ProxyFeaturePoints.cxx
   RegionGraph.cxx

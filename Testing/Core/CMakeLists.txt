@@ -11,6 +11,7 @@ set(meshseg_core_tests
   TestGeodesic
   TestHeatGeodesic
   TestKnownParts
+  TestParallel
   TestPipeline
   TestResolution
   TestSampleSeeds
