@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -54,6 +56,54 @@ namespace
 {
 using FaceVertices = std::vector<std::array<Index, 3>>;
 
+/// A 64-bit mix of x (the finaliser of splitmix64).
+std::uint64_t Mix(std::uint64_t x)
+{
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+/**
+ * For items 0..n-1 taken in order, first[i] = the smallest j <= i with
+ * same(i, j), where hash(i) == hash(j) whenever same(i, j): an open
+ * addressing table of the first items seen. The result does not depend on
+ * the hash, only its speed does.
+ */
+template <typename Hash, typename Same>
+void FirstOccurrence(Index n, const Hash& hash, const Same& same, std::vector<Index>& first)
+{
+  std::size_t capacity = 16;
+  while (capacity < 2 * static_cast<std::size_t>(n))
+  {
+    capacity *= 2;
+  }
+  std::vector<Index> table(capacity, -1);
+  const std::size_t mask = capacity - 1;
+  for (Index i = 0; i < n; ++i)
+  {
+    std::size_t slot = static_cast<std::size_t>(hash(i)) & mask;
+    for (;;)
+    {
+      const Index j = table[slot];
+      if (j < 0)
+      {
+        table[slot] = i;
+        first[static_cast<std::size_t>(i)] = i;
+        break;
+      }
+      if (same(i, j))
+      {
+        first[static_cast<std::size_t>(i)] = j;
+        break;
+      }
+      slot = (slot + 1) & mask;
+    }
+  }
+}
+
 /// Throws meshseg::Error for a non-finite point or a face index out of range.
 void CheckInput(const Points& V, const Triangles& F)
 {
@@ -89,32 +139,28 @@ void CheckInput(const Points& V, const Triangles& F)
 void MergePoints(const Points& V, const CleanOptions& options, CleanMeshResult& r)
 {
   const Index nv = static_cast<Index>(V.rows());
-  // Points: sort by coordinates (then id) and merge runs of equal ones into
-  // the smallest id. Sorting rather than hashing keeps it deterministic.
+  // Points: merge those of equal coordinates into the smallest id.
   r.PointToClean.assign(static_cast<std::size_t>(nv), -1);
   std::vector<Index> representative(static_cast<std::size_t>(nv));
   std::iota(representative.begin(), representative.end(), 0);
   if (options.MergeDuplicatePoints && nv > 1)
   {
-    // +0.0 turns -0 into +0, so both compare (and sort) as the same value.
-    auto key = [&V](Index i) {
-      return std::array<double, 3>{ V(i, 0) + 0.0, V(i, 1) + 0.0, V(i, 2) + 0.0 };
+    // +0.0 turns -0 into +0, so both hash and compare as the same value;
+    // there is no NaN (CheckInput), so equal bits are equal values.
+    const auto bits = [&V](Index i, int k) {
+      const double x = V(i, k) + 0.0;
+      std::uint64_t b;
+      std::memcpy(&b, &x, sizeof b);
+      return b;
     };
-    std::vector<Index> order(static_cast<std::size_t>(nv));
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&key](Index a, Index b) {
-      const auto ka = key(a);
-      const auto kb = key(b);
-      return ka != kb ? ka < kb : a < b;
-    });
-    for (std::size_t s = 1; s < order.size(); ++s)
-    {
-      if (key(order[s]) == key(order[s - 1]))
-      {
-        representative[static_cast<std::size_t>(order[s])] =
-          representative[static_cast<std::size_t>(order[s - 1])];
-      }
-    }
+    const auto hash = [&bits](Index i) {
+      return Mix(Mix(Mix(bits(i, 0)) ^ bits(i, 1)) ^ bits(i, 2));
+    };
+    const auto same = [&bits](Index i, Index j) {
+      return bits(i, 0) == bits(j, 0) && bits(i, 1) == bits(j, 1) && bits(i, 2) == bits(j, 2);
+    };
+    // In id order: each point becomes the first one of its coordinates.
+    FirstOccurrence(nv, hash, same, representative);
   }
   for (Index i = 0; i < nv; ++i)
   {
@@ -194,33 +240,35 @@ std::vector<Index> FindRepeatedFaces(
   std::vector<Index> repeats(static_cast<std::size_t>(nf), -1);
   if (options.RemoveDegenerateFaces)
   {
-    std::vector<Index> order;
-    order.reserve(static_cast<std::size_t>(nf));
+    std::vector<Index> kept;
+    kept.reserve(static_cast<std::size_t>(nf));
     std::vector<std::array<Index, 3>> sorted(static_cast<std::size_t>(nf));
     for (Index f = 0; f < nf; ++f)
     {
       if (r.Fates[static_cast<std::size_t>(f)] == FaceFate::Kept)
       {
-        sorted[static_cast<std::size_t>(f)] = faces[static_cast<std::size_t>(f)];
-        std::sort(sorted[static_cast<std::size_t>(f)].begin(), sorted[static_cast<std::size_t>(f)].end());
-        order.push_back(f);
+        auto& t = sorted[kept.size()];
+        t = faces[static_cast<std::size_t>(f)];
+        std::sort(t.begin(), t.end());
+        kept.push_back(f);
       }
     }
-    std::sort(order.begin(), order.end(), [&sorted](Index a, Index b) {
-      const auto& ka = sorted[static_cast<std::size_t>(a)];
-      const auto& kb = sorted[static_cast<std::size_t>(b)];
-      return ka != kb ? ka < kb : a < b;
-    });
-    for (std::size_t s = 1; s < order.size(); ++s)
+    const auto hash = [&sorted](Index i) {
+      const auto& t = sorted[static_cast<std::size_t>(i)];
+      return Mix((static_cast<std::uint64_t>(t[0]) << 32 | static_cast<std::uint32_t>(t[1])) ^
+        Mix(static_cast<std::uint64_t>(t[2])));
+    };
+    const auto same = [&sorted](Index i, Index j) {
+      return sorted[static_cast<std::size_t>(i)] == sorted[static_cast<std::size_t>(j)];
+    };
+    std::vector<Index> first(kept.size());
+    FirstOccurrence(static_cast<Index>(kept.size()), hash, same, first);
+    for (std::size_t i = 0; i < kept.size(); ++i)
     {
-      const Index f = order[s];
-      const Index previous = order[s - 1];
-      if (sorted[static_cast<std::size_t>(f)] == sorted[static_cast<std::size_t>(previous)])
+      if (first[i] != static_cast<Index>(i))
       {
-        const Index first = repeats[static_cast<std::size_t>(previous)] >= 0
-          ? repeats[static_cast<std::size_t>(previous)]
-          : previous;
-        repeats[static_cast<std::size_t>(f)] = first;
+        const Index f = kept[i];
+        repeats[static_cast<std::size_t>(f)] = kept[static_cast<std::size_t>(first[i])];
         r.Fates[static_cast<std::size_t>(f)] = FaceFate::Duplicate;
         ++r.DuplicateFaces;
       }
