@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshseg/Curvature.h"
 
+#include "meshseg/Parallel.h"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
@@ -147,6 +149,122 @@ bool FitQuadric(const Neighbourhood& nb, bool linear, const Eigen::Vector3d& t1,
     dmin.squaredNorm() > 0.5 && dmax.squaredNorm() > 0.5;
 }
 
+/**
+ * The curvatures of vertex v into `res` (its entries only); `stamp` (#V, no
+ * entry equal to v on entry), `ring` and `nb` are the caller's scratch, and
+ * the fallbacks taken are counted in widened, reduced and failed.
+ */
+void FitVertex(const TriMeshTopology& topo, const Points& V, const CurvatureOptions& options, Index v,
+  std::vector<Index>& stamp, std::vector<Index>& ring, Neighbourhood& nb, Index& widened, Index& reduced,
+  Index& failed, CurvatureResult& res)
+{
+  const Points& normals = topo.VertexNormals();
+  Eigen::Vector3d n = normals.row(v).transpose();
+  const bool hasNormal = n.allFinite() && n.squaredNorm() > 0.25;
+  if (hasNormal)
+  {
+    n.normalize();
+  }
+  else
+  {
+    n = Eigen::Vector3d::UnitZ(); // only used for the fallback directions
+  }
+  Eigen::Vector3d t1, t2;
+  TangentFrame(n, t1, t2);
+  const Eigen::Vector3d p = V.row(v).transpose();
+
+  // Ring collection by BFS over mesh edges; `levelEnd` marks where the
+  // current ring ends so that one more ring can be appended if needed.
+  ring.clear();
+  stamp[v] = v;
+  std::size_t levelBegin = 0;
+  ring.push_back(v);
+  std::size_t levelEnd = 1;
+  auto addRing = [&]() {
+    for (std::size_t i = levelBegin; i < levelEnd; ++i)
+    {
+      for (Index w : topo.OneRing(ring[i]))
+      {
+        if (stamp[w] != v)
+        {
+          stamp[w] = v;
+          ring.push_back(w);
+        }
+      }
+    }
+    levelBegin = levelEnd;
+    levelEnd = ring.size();
+  };
+  auto buildNeighbourhood = [&]() {
+    nb.X.clear();
+    nb.Y.clear();
+    nb.Z.clear();
+    double s2 = 0.0;
+    for (std::size_t i = 1; i < ring.size(); ++i) // ring[0] is v itself
+    {
+      const Eigen::Vector3d q = V.row(ring[i]).transpose() - p;
+      const double x = q.dot(t1), y = q.dot(t2), z = q.dot(n);
+      nb.X.push_back(x);
+      nb.Y.push_back(y);
+      nb.Z.push_back(z);
+      s2 += x * x + y * y;
+    }
+    nb.Scale = nb.X.empty() ? 0.0 : std::sqrt(s2 / static_cast<double>(nb.X.size()));
+  };
+  for (int k = 0; k < options.NumberOfRings; ++k)
+  {
+    addRing();
+  }
+
+  double kmin = 0.0, kmax = 0.0;
+  Eigen::Vector3d dmin = t1, dmax = t2;
+  bool ok = false;
+  if (hasNormal)
+  {
+    buildNeighbourhood();
+    ok = FitQuadric(nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
+    if (!ok)
+    {
+      // Too few neighbours or a degenerate configuration: widen by one ring.
+      addRing();
+      buildNeighbourhood();
+      ok = FitQuadric(nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
+      if (ok)
+      {
+        ++widened;
+      }
+      else if (options.FitLinearTerms)
+      {
+        // Last resort: trust the vertex normal, fit 3 terms only.
+        ok = FitQuadric(nb, false, t1, t2, n, kmin, kmax, dmin, dmax);
+        if (ok)
+        {
+          ++reduced;
+        }
+      }
+    }
+  }
+  if (!ok)
+  {
+    ++failed;
+    kmin = kmax = 0.0;
+    dmin = t1;
+    dmax = t2;
+  }
+  res.MinCurvature[v] = kmin;
+  res.MaxCurvature[v] = kmax;
+  res.Mean[v] = 0.5 * (kmin + kmax);
+  res.Gauss[v] = kmin * kmax;
+  res.Absolute[v] = std::abs(kmin) + std::abs(kmax);
+  const double h = nb.Scale;
+  const bool flat = !ok ||
+    (std::abs(kmin) * h < kFlatTolerance && std::abs(kmax) * h < kFlatTolerance);
+  // atan2 form of (2/pi) atan((kmax+kmin)/(kmax-kmin)); kmax - kmin >= 0.
+  res.ShapeIndex[v] = flat ? 0.0 : (2.0 / kPi) * std::atan2(kmax + kmin, kmax - kmin);
+  res.MinDirection.row(v) = dmin.transpose();
+  res.MaxDirection.row(v) = dmax.transpose();
+}
+
 } // namespace
 
 CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
@@ -178,128 +296,32 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
   res.MinDirection.setZero(nv, 3);
   res.MaxDirection.setZero(nv, 3);
 
-  const Points& normals = topo.VertexNormals();
-  // BFS state reused for all vertices: visited stamps (= current vertex id)
+  // Each worker's ring search state: visited stamps (= current vertex id)
   // and the ring buffer with level boundaries.
-  std::vector<Index> stamp(static_cast<std::size_t>(nv), -1);
-  std::vector<Index> ring;
-  ring.reserve(256);
-  Neighbourhood nb;
-  nb.X.reserve(256);
-  nb.Y.reserve(256);
-  nb.Z.reserve(256);
-
-  const Index progressStep = 4096;
-  for (Index v = 0; v < nv; ++v)
+  struct Scratch
   {
-    if (v % progressStep == 0)
+    std::vector<Index> Stamp;
+    std::vector<Index> Ring;
+    Neighbourhood Nb;
+    Index Widened = 0, Reduced = 0, Failed = 0;
+  };
+  std::vector<Scratch> scratch(static_cast<std::size_t>(ResolveThreadCount(options.NumberOfThreads)));
+  ParallelFor(nv, 4096, options.NumberOfThreads, [&](const ParallelChunk& chunk) {
+    Scratch& s = scratch[static_cast<std::size_t>(chunk.Worker)];
+    if (s.Stamp.empty())
     {
-      ReportProgress(progress, static_cast<double>(v) / static_cast<double>(std::max<Index>(nv, 1)));
+      s.Stamp.assign(static_cast<std::size_t>(nv), -1);
     }
-    Eigen::Vector3d n = normals.row(v).transpose();
-    const bool hasNormal = n.allFinite() && n.squaredNorm() > 0.25;
-    if (hasNormal)
+    for (Index v = chunk.Begin; v < chunk.End; ++v)
     {
-      n.normalize();
+      FitVertex(topo, V, options, v, s.Stamp, s.Ring, s.Nb, s.Widened, s.Reduced, s.Failed, res);
     }
-    else
-    {
-      n = Eigen::Vector3d::UnitZ(); // only used for the fallback directions
-    }
-    Eigen::Vector3d t1, t2;
-    TangentFrame(n, t1, t2);
-    const Eigen::Vector3d p = V.row(v).transpose();
-
-    // Ring collection by BFS over mesh edges; `levelEnd` marks where the
-    // current ring ends so that one more ring can be appended if needed.
-    ring.clear();
-    stamp[v] = v;
-    std::size_t levelBegin = 0;
-    ring.push_back(v);
-    std::size_t levelEnd = 1;
-    auto addRing = [&]() {
-      for (std::size_t i = levelBegin; i < levelEnd; ++i)
-      {
-        for (Index w : topo.OneRing(ring[i]))
-        {
-          if (stamp[w] != v)
-          {
-            stamp[w] = v;
-            ring.push_back(w);
-          }
-        }
-      }
-      levelBegin = levelEnd;
-      levelEnd = ring.size();
-    };
-    auto buildNeighbourhood = [&]() {
-      nb.X.clear();
-      nb.Y.clear();
-      nb.Z.clear();
-      double s2 = 0.0;
-      for (std::size_t i = 1; i < ring.size(); ++i) // ring[0] is v itself
-      {
-        const Eigen::Vector3d q = V.row(ring[i]).transpose() - p;
-        const double x = q.dot(t1), y = q.dot(t2), z = q.dot(n);
-        nb.X.push_back(x);
-        nb.Y.push_back(y);
-        nb.Z.push_back(z);
-        s2 += x * x + y * y;
-      }
-      nb.Scale = nb.X.empty() ? 0.0 : std::sqrt(s2 / static_cast<double>(nb.X.size()));
-    };
-    for (int k = 0; k < options.NumberOfRings; ++k)
-    {
-      addRing();
-    }
-
-    double kmin = 0.0, kmax = 0.0;
-    Eigen::Vector3d dmin = t1, dmax = t2;
-    bool ok = false;
-    if (hasNormal)
-    {
-      buildNeighbourhood();
-      ok = FitQuadric(nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
-      if (!ok)
-      {
-        // Too few neighbours or a degenerate configuration: widen by one ring.
-        addRing();
-        buildNeighbourhood();
-        ok = FitQuadric(nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
-        if (ok)
-        {
-          ++res.NumWidened;
-        }
-        else if (options.FitLinearTerms)
-        {
-          // Last resort: trust the vertex normal, fit 3 terms only.
-          ok = FitQuadric(nb, false, t1, t2, n, kmin, kmax, dmin, dmax);
-          if (ok)
-          {
-            ++res.NumReducedFit;
-          }
-        }
-      }
-    }
-    if (!ok)
-    {
-      ++res.NumFailed;
-      kmin = kmax = 0.0;
-      dmin = t1;
-      dmax = t2;
-    }
-    res.MinCurvature[v] = kmin;
-    res.MaxCurvature[v] = kmax;
-    res.Mean[v] = 0.5 * (kmin + kmax);
-    res.Gauss[v] = kmin * kmax;
-    res.Absolute[v] = std::abs(kmin) + std::abs(kmax);
-    const double h = nb.Scale;
-    const bool flat = !ok ||
-      (std::abs(kmin) * h < kFlatTolerance && std::abs(kmax) * h < kFlatTolerance);
-    // atan2 form of (2/pi) atan((kmax+kmin)/(kmax-kmin)); kmax - kmin >= 0.
-    res.ShapeIndex[v] = flat ? 0.0 : (2.0 / kPi) * std::atan2(kmax + kmin, kmax - kmin);
-    res.MinDirection.row(v) = dmin.transpose();
-    res.MaxDirection.row(v) = dmax.transpose();
+  }, progress);
+  for (const Scratch& s : scratch)
+  {
+    res.NumWidened += s.Widened;
+    res.NumReducedFit += s.Reduced;
+    res.NumFailed += s.Failed;
   }
   ReportProgress(progress, 1.0);
   return res;

@@ -81,6 +81,9 @@ struct CurvatureOptions
   /// file documentation). When false, the vertex normal is taken as exact and
   /// only z = a x^2 + b x y + c y^2 is fitted.
   bool FitLinearTerms = true;
+  /// Threads of the fits (ResolveThreadCount: 0 automatic, 1 none). The
+  /// result does not depend on it.
+  int NumberOfThreads = 0;
 };
 
 /// Per-vertex curvature quantities (all arrays have #V entries / rows).
@@ -115,7 +118,8 @@ struct CurvatureResult
  *         meshseg::Aborted if the progress callback asks to stop.
  *
  * Complexity: O(V * m) where m is the neighbourhood size (~19 points for two
- * rings on a regular mesh); no allocation per vertex.
+ * rings on a regular mesh), shared out among the threads; no allocation per
+ * vertex.
  */
 CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
   const CurvatureOptions& options = {}, const ProgressCallback& progress = {});
