@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshseg/Topology.h"
 
+#include "meshseg/Parallel.h"
 #include "meshseg/UnionFind.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <string>
 #include <utility>
@@ -28,20 +30,20 @@ int SideDirection(const Index t[3], Index a, Index b)
 }
 } // namespace
 
-TriMeshTopology::TriMeshTopology(const Points& V, const Triangles& F, const ProgressCallback& progress)
+TriMeshTopology::TriMeshTopology(const Points& V, const Triangles& F, const ProgressCallback& progress, int threads)
 {
   ReportProgress(progress, 0.0);
   Validate(V, F);
   NumV = static_cast<Index>(V.rows());
   NumF = static_cast<Index>(F.rows());
   ReportProgress(progress, 0.1);
-  BuildEdges(V, F, progress); // reports up to 0.5
+  BuildEdges(V, F, threads, SubRange(progress, 0.1, 0.5));
   ReportProgress(progress, 0.5);
   BuildComponents(F);
   ReportProgress(progress, 0.6);
   Orient(V, F);
   ReportProgress(progress, 0.8);
-  BuildGeometry(V);
+  BuildGeometry(V, threads);
   ReportProgress(progress, 1.0);
 }
 
@@ -77,13 +79,14 @@ void TriMeshTopology::Validate(const Points& V, const Triangles& F) const
   }
 }
 
-void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F, const ProgressCallback& progress)
+void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F, int threads, const ProgressCallback& progress)
 {
   // Order the 3F sides by (min vertex, max vertex, face*3+k): unique edges in
   // lexicographic order and their faces sorted by id. A counting sort by the
   // min vertex (stable, so by side index within a vertex) then a sort of
   // each vertex's few sides: linear time, about 4x faster than one sort of
-  // all sides at two million faces.
+  // all sides at two million faces. Within the bucket of its min vertex a
+  // side is (max vertex << 32 | side index), so a bucket sorts as integers.
   const size_t nh = 3 * static_cast<size_t>(NumF);
   auto side = [&F](Index f, int k) {
     Index a = F(f, k);
@@ -99,7 +102,7 @@ void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F, const Prog
     }
   }
   std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> sides(nh);
+  std::vector<std::uint64_t> sides(nh);
   {
     std::vector<size_t> next(start.begin(), start.end() - 1);
     for (Index f = 0; f < NumF; ++f)
@@ -107,53 +110,71 @@ void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F, const Prog
       for (int k = 0; k < 3; ++k)
       {
         const auto [a, b] = side(f, k);
-        sides[next[a]++] = { (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b),
-          static_cast<std::uint32_t>(3 * static_cast<size_t>(f) + k) };
+        sides[next[a]++] = (static_cast<std::uint64_t>(b) << 32) | static_cast<std::uint32_t>(3 * f + k);
       }
     }
-  }
-  ReportProgress(progress, 0.2);
-  for (Index v = 0; v < NumV; ++v)
-  {
-    std::sort(sides.begin() + start[v], sides.begin() + start[v + 1]);
   }
   ReportProgress(progress, 0.3);
 
-  FaceEdges.assign(nh, -1);
-  EdgeVerts.clear();
-  EFOffsets.clear();
-  EFFaces.resize(nh);
-  EFOffsets.push_back(0);
-  for (size_t i = 0; i < nh; ++i)
-  {
-    if (i == 0 || sides[i].first != sides[i - 1].first)
+  // Each chunk of vertices sorts its buckets and counts its edges; the
+  // edges are then numbered in vertex order, so in lexicographic order.
+  constexpr Index kVertexGrain = 1 << 16;
+  const Index chunks = ParallelChunkCount(NumV, kVertexGrain);
+  std::vector<Index> chunkEdges(static_cast<size_t>(chunks) + 1, 0);
+  ParallelFor(NumV, kVertexGrain, threads, [&](const ParallelChunk& chunk) {
+    Index count = 0;
+    for (Index v = chunk.Begin; v < chunk.End; ++v)
     {
-      if (i != 0)
+      std::sort(sides.begin() + start[v], sides.begin() + start[v + 1]);
+      for (size_t i = start[v]; i < start[v + 1]; ++i)
       {
-        EFOffsets.push_back(static_cast<Index>(i));
+        count += (i == start[v] || (sides[i] >> 32) != (sides[i - 1] >> 32));
       }
-      EdgeVerts.push_back({ static_cast<Index>(sides[i].first >> 32),
-        static_cast<Index>(sides[i].first & 0xffffffffu) });
     }
-    const Index e = static_cast<Index>(EdgeVerts.size()) - 1;
-    FaceEdges[sides[i].second] = e;
-    EFFaces[i] = static_cast<Index>(sides[i].second / 3);
-  }
-  if (nh != 0)
-  {
-    EFOffsets.push_back(static_cast<Index>(nh));
-  }
-  ReportProgress(progress, 0.4);
-  const Index ne = static_cast<Index>(EdgeVerts.size());
-  NumBoundary = NumNonManifold = 0;
-  EdgeLengths.resize(ne);
-  for (Index e = 0; e < ne; ++e)
-  {
-    const Index c = EFOffsets[e + 1] - EFOffsets[e];
-    NumBoundary += (c == 1);
-    NumNonManifold += (c > 2);
-    EdgeLengths[e] = (V.row(EdgeVerts[e][0]) - V.row(EdgeVerts[e][1])).norm();
-  }
+    chunkEdges[chunk.Number + 1] = count;
+  }, SubRange(progress, 0.3, 0.6));
+  std::partial_sum(chunkEdges.begin(), chunkEdges.end(), chunkEdges.begin());
+
+  const Index ne = chunkEdges.back();
+  FaceEdges.assign(nh, -1);
+  EdgeVerts.resize(static_cast<size_t>(ne));
+  EFOffsets.resize(static_cast<size_t>(ne) + 1);
+  EFFaces.resize(nh);
+  EdgeLengths.resize(static_cast<size_t>(ne));
+  EFOffsets[ne] = static_cast<Index>(nh);
+  std::vector<Index> boundary(static_cast<size_t>(chunks), 0), nonManifold(static_cast<size_t>(chunks), 0);
+  ParallelFor(NumV, kVertexGrain, threads, [&](const ParallelChunk& chunk) {
+    Index e = chunkEdges[chunk.Number] - 1;
+    for (Index v = chunk.Begin; v < chunk.End; ++v)
+    {
+      for (size_t i = start[v]; i < start[v + 1]; ++i)
+      {
+        const Index b = static_cast<Index>(sides[i] >> 32);
+        const std::uint32_t s = static_cast<std::uint32_t>(sides[i]);
+        if (i == start[v] || (sides[i - 1] >> 32) != static_cast<std::uint64_t>(b))
+        {
+          ++e;
+          EdgeVerts[e] = { v, b };
+          EFOffsets[e] = static_cast<Index>(i);
+          EdgeLengths[e] = (V.row(v) - V.row(b)).norm();
+        }
+        FaceEdges[s] = e;
+        EFFaces[i] = static_cast<Index>(s / 3);
+      }
+    }
+    // The faces of this chunk's edges (its last edge's end where the
+    // chunk's buckets end).
+    const Index last = chunkEdges[chunk.Number + 1] - 1;
+    for (Index c = chunkEdges[chunk.Number]; c <= last; ++c)
+    {
+      const Index end = c < last ? EFOffsets[c + 1] : static_cast<Index>(start[chunk.End]);
+      const Index faces = end - EFOffsets[c];
+      boundary[chunk.Number] += (faces == 1);
+      nonManifold[chunk.Number] += (faces > 2);
+    }
+  }, SubRange(progress, 0.6, 0.8));
+  NumBoundary = std::accumulate(boundary.begin(), boundary.end(), Index(0));
+  NumNonManifold = std::accumulate(nonManifold.begin(), nonManifold.end(), Index(0));
 
   // One-ring CSR. Visiting edges in lexicographic order appends, for every
   // vertex v, first the smaller neighbours (edges (a, v), increasing a) and
@@ -389,47 +410,55 @@ void TriMeshTopology::Orient(const Points& V, const Triangles& F)
   }
 }
 
-void TriMeshTopology::BuildGeometry(const Points& V)
+void TriMeshTopology::BuildGeometry(const Points& V, int threads)
 {
   FNormals.setZero(NumF, 3);
   FAreas.setZero(NumF);
   VNormals.setZero(NumV, 3);
   VAreas.setZero(NumV);
   VMeanEdge.setZero(NumV);
-  for (Index f = 0; f < NumF; ++f)
-  {
-    const Eigen::RowVector3d p0 = V.row(OFaces(f, 0));
-    const Eigen::RowVector3d c = (V.row(OFaces(f, 1)) - p0).cross(V.row(OFaces(f, 2)) - p0);
-    const double n2 = c.norm();
-    FAreas[f] = 0.5 * n2;
-    if (n2 > 0.0)
+  // Each face's doubled area vector; the vertices then add their faces' in
+  // increasing face order (VertexFaces), the same sums on any thread count.
+  Points cross(NumF, 3);
+  ParallelFor(NumF, 1 << 16, threads, [&](const ParallelChunk& chunk) {
+    for (Index f = chunk.Begin; f < chunk.End; ++f)
     {
-      FNormals.row(f) = c / n2;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      VNormals.row(OFaces(f, k)) += c; // area-weighted (|c| = 2 * area)
-      VAreas[OFaces(f, k)] += FAreas[f] / 3.0;
-    }
-  }
-  for (Index v = 0; v < NumV; ++v)
-  {
-    const double n = VNormals.row(v).norm();
-    if (n > 0.0)
-    {
-      VNormals.row(v) /= n;
-    }
-    const IndexRange re = OneRingEdges(v);
-    if (!re.empty())
-    {
-      double s = 0.0;
-      for (Index e : re)
+      const Eigen::RowVector3d p0 = V.row(OFaces(f, 0));
+      const Eigen::RowVector3d c = (V.row(OFaces(f, 1)) - p0).cross(V.row(OFaces(f, 2)) - p0);
+      cross.row(f) = c;
+      const double n2 = c.norm();
+      FAreas[f] = 0.5 * n2;
+      if (n2 > 0.0)
       {
-        s += EdgeLengths[e];
+        FNormals.row(f) = c / n2;
       }
-      VMeanEdge[v] = s / re.size();
     }
-  }
+  });
+  ParallelFor(NumV, 1 << 16, threads, [&](const ParallelChunk& chunk) {
+    for (Index v = chunk.Begin; v < chunk.End; ++v)
+    {
+      Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
+      double area = 0.0;
+      for (Index f : VertexFaces(v))
+      {
+        sum += cross.row(f); // area-weighted (|c| = 2 * area)
+        area += FAreas[f] / 3.0;
+      }
+      const double n = sum.norm();
+      VNormals.row(v) = n > 0.0 ? Eigen::RowVector3d(sum / n) : sum;
+      VAreas[v] = area;
+      const IndexRange re = OneRingEdges(v);
+      if (!re.empty())
+      {
+        double s = 0.0;
+        for (Index e : re)
+        {
+          s += EdgeLengths[e];
+        }
+        VMeanEdge[v] = s / re.size();
+      }
+    }
+  });
 }
 
 std::vector<double> ComponentAreas(const TriMeshTopology& topo)

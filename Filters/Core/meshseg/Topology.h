@@ -81,11 +81,14 @@ public:
    * @param[in] F         #F by 3 vertex indices in [0, #V), three distinct
    *                      per face.
    * @param[in] progress  optional; called between the construction's passes
-   *                      (about 0.3 s apart at two million faces); returning
-   *                      false throws meshseg::Aborted.
+   *                      and within the longer ones; returning false throws
+   *                      meshseg::Aborted.
+   * @param[in] threads   threads of the passes that are shared out
+   *                      (ResolveThreadCount: 0 automatic, 1 none); the
+   *                      topology does not depend on it.
    * @throws meshseg::Error on invalid input.
    */
-  TriMeshTopology(const Points& V, const Triangles& F, const ProgressCallback& progress = {});
+  TriMeshTopology(const Points& V, const Triangles& F, const ProgressCallback& progress = {}, int threads = 0);
 
   Index NumVertices() const { return NumV; }
   Index NumFaces() const { return NumF; }
@@ -187,10 +190,10 @@ private:
     return IndexRange{ base + off[i], base + off[i + 1] };
   }
   void Validate(const Points& V, const Triangles& F) const;
-  void BuildEdges(const Points& V, const Triangles& F, const ProgressCallback& progress);
+  void BuildEdges(const Points& V, const Triangles& F, int threads, const ProgressCallback& progress);
   void BuildComponents(const Triangles& F);
   void Orient(const Points& V, const Triangles& F);
-  void BuildGeometry(const Points& V);
+  void BuildGeometry(const Points& V, int threads);
 
   Index NumV = 0;
   Index NumF = 0;
