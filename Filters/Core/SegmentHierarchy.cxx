@@ -3,6 +3,7 @@
 
 #include "meshseg/BoundaryWidening.h"
 #include "meshseg/FaceLabels.h"
+#include "meshseg/Parallel.h"
 #include "meshseg/RegionGraph.h"
 
 #include <algorithm>
@@ -122,29 +123,22 @@ struct EdgeBends
   double Local = 0.0;
 };
 
-/**
- * The bends measured at boundary edges between one pair of fine segments,
- * by edge midpoint: on a mesh whose edges are much shorter than the reach,
- * an edge takes the bends of one measured within a fraction
- * (BendSampleSpacing) of the reach, as those differ little there, and the
- * walk over the faces within the reach is done for a few edges only.
- */
-struct BendSamples
+/// A mesh edge between faces of two fine segments, as FineBoundaries
+/// measures it: its segments, and for each of the two reaches the boundary
+/// edge whose walk gives its bend (itself, or a sample near it).
+struct BoundaryEdge
 {
-  std::vector<Eigen::RowVector3d> Midpoints;
-  std::vector<EdgeBends> Bends;
+  Index Edge;
+  Index A, B;
+  std::size_t ReachFrom, LocalFrom;
+  EdgeBends Bends;
+};
 
-  const EdgeBends* Near(const Eigen::RowVector3d& midpoint, double distance) const
-  {
-    for (std::size_t i = 0; i < this->Midpoints.size(); ++i)
-    {
-      if ((this->Midpoints[i] - midpoint).squaredNorm() <= distance * distance)
-      {
-        return &this->Bends[i];
-      }
-    }
-    return nullptr;
-  }
+/// The edges walked at each reach between one pair of fine segments, in
+/// edge order (indices into FineBoundaries' boundary edges).
+struct PairSamples
+{
+  std::vector<std::size_t> Reach, Local;
 };
 
 /// The boundaries between fine segments, one entry per mesh edge between
@@ -153,9 +147,12 @@ struct BendSamples
 /// `radiusFraction` times the square root of the segments' component area;
 /// the same within NeckBendRadius for the Local terms). `convexBend` gets,
 /// per fine segment, the sum over its inner mesh edges of length times the
-/// dihedral angle, positive where convex and negative where concave.
+/// dihedral angle, positive where convex and negative where concave. The
+/// walks, the bulk of the work, are shared out among `threads`; which edges
+/// are sampled depends on the edges' positions only, so the result does not
+/// depend on the thread count.
 std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Points& V, const SegmentLabels& fine,
-  const std::vector<double>& componentArea, double radiusFraction, const ProgressCallback& progress,
+  const std::vector<double>& componentArea, double radiusFraction, int threads, const ProgressCallback& progress,
   std::vector<double>& convexBend)
 {
   const Triangles& F = topo.OrientedFaces();
@@ -164,20 +161,19 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
   {
     centroids.row(f) = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
   }
-  std::vector<RegionBoundary> boundaries;
-  std::map<std::pair<Index, Index>, BendSamples> samples;
-  std::vector<Index> faces;
-  std::vector<Index> stamp(static_cast<std::size_t>(topo.NumFaces()), -1);
-  Index mark = 0;
-  const auto bendWithin = [&](Index e, Index a, Index b, double radius) {
-    FacesAroundEdge(topo, V, centroids, fine.FaceLabels, e, a, b, radius, stamp, mark++, faces);
-    return BendAcross(topo, centroids, fine.FaceLabels, a, b, faces);
+  const auto middleOf = [&](Index e) {
+    return Eigen::RowVector3d(0.5 * (V.row(topo.EdgeVertices(e)[0]) + V.row(topo.EdgeVertices(e)[1])));
   };
+  // The boundary edges in edge order, and which of them are walked at each
+  // reach: on a mesh whose edges are much shorter than a reach, an edge
+  // takes the bend of one measured within BendSampleSpacing of it.
+  std::vector<BoundaryEdge> edges;
+  std::map<std::pair<Index, Index>, PairSamples> samples;
   for (Index e = 0; e < topo.NumEdges(); ++e)
   {
     if (e % 65536 == 0)
     {
-      ReportProgress(progress, static_cast<double>(e) / static_cast<double>(topo.NumEdges()));
+      ReportProgress(progress, 0.1 * static_cast<double>(e) / static_cast<double>(topo.NumEdges()));
     }
     const IndexRange ef = topo.EdgeFaces(e);
     if (ef.size() == 2 && fine.FaceLabels[ef[0]] == fine.FaceLabels[ef[1]])
@@ -195,35 +191,85 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
       {
         continue;
       }
-      const double length = topo.EdgeLength(e);
+      const std::size_t self = edges.size();
+      edges.push_back({ e, a, b, self, self, {} });
       const double scale = std::sqrt(componentArea[a]);
-      const double radius = radiusFraction * scale;
-      const double spacing = BendSampleSpacing * radius;
-      const Eigen::RowVector3d middle = 0.5 * (V.row(topo.EdgeVertices(e)[0]) + V.row(topo.EdgeVertices(e)[1]));
-      // Edges as long as the spacing are measured each: there the faces
-      // around the edge weigh in the bend, and they differ from edge to edge.
-      BendSamples* pair = length < 0.5 * spacing ? &samples[std::minmax(a, b)] : nullptr;
-      const EdgeBends* near = pair ? pair->Near(middle, spacing) : nullptr;
-      EdgeBends bends;
-      // The neck test's bend is measured at every edge: its reach is as
-      // short as the sampling's spacing, so a neighbour's says little.
-      bends.Local = bendWithin(e, a, b, NeckBendRadius * scale);
-      if (near)
-      {
-        bends.Reach = near->Reach;
-      }
-      else
-      {
-        bends.Reach = bendWithin(e, a, b, radius);
-        if (pair)
+      PairSamples* pair = nullptr;
+      const Eigen::RowVector3d middle = middleOf(e);
+      // On edges as long as the spacing each edge is measured: there the
+      // faces around the edge weigh in the bend, and they differ from edge
+      // to edge.
+      const auto sample = [&](double radius, std::vector<std::size_t> PairSamples::*list, std::size_t& from) {
+        const double spacing = BendSampleSpacing * radius * scale;
+        if (!(topo.EdgeLength(e) < 0.5 * spacing))
         {
-          pair->Midpoints.push_back(middle);
-          pair->Bends.push_back(bends);
+          return;
         }
-      }
-      boundaries.push_back({ a, b, length, length * std::max(bends.Reach, 0.0), length * std::abs(bends.Reach),
-        length * std::max(bends.Local, 0.0), length * std::abs(bends.Local) });
+        if (!pair)
+        {
+          pair = &samples[std::minmax(a, b)];
+        }
+        std::vector<std::size_t>& taken = pair->*list;
+        const auto near = std::find_if(taken.begin(), taken.end(), [&](std::size_t i) {
+          return (middleOf(edges[i].Edge) - middle).squaredNorm() <= spacing * spacing;
+        });
+        if (near != taken.end())
+        {
+          from = *near;
+        }
+        else
+        {
+          taken.push_back(self);
+        }
+      };
+      sample(radiusFraction, &PairSamples::Reach, edges.back().ReachFrom);
+      sample(NeckBendRadius, &PairSamples::Local, edges.back().LocalFrom);
     }
+  }
+  ReportProgress(progress, 0.1);
+
+  struct Scratch
+  {
+    std::vector<Index> Stamp, Faces;
+    Index Mark = 0;
+  };
+  std::vector<Scratch> scratch(static_cast<std::size_t>(ResolveThreadCount(threads)));
+  const Index count = static_cast<Index>(edges.size());
+  ParallelFor(count, 256, threads, [&](const ParallelChunk& chunk) {
+    Scratch& s = scratch[static_cast<std::size_t>(chunk.Worker)];
+    if (s.Stamp.empty())
+    {
+      s.Stamp.assign(static_cast<std::size_t>(topo.NumFaces()), -1);
+    }
+    const auto bendWithin = [&](const BoundaryEdge& b, double radius) {
+      FacesAroundEdge(topo, V, centroids, fine.FaceLabels, b.Edge, b.A, b.B, radius, s.Stamp, s.Mark++, s.Faces);
+      return BendAcross(topo, centroids, fine.FaceLabels, b.A, b.B, s.Faces);
+    };
+    for (Index i = chunk.Begin; i < chunk.End; ++i)
+    {
+      BoundaryEdge& b = edges[static_cast<std::size_t>(i)];
+      const double scale = std::sqrt(componentArea[b.A]);
+      const bool local = b.LocalFrom == static_cast<std::size_t>(i);
+      if (local)
+      {
+        b.Bends.Local = bendWithin(b, NeckBendRadius * scale);
+      }
+      if (b.ReachFrom == static_cast<std::size_t>(i))
+      {
+        b.Bends.Reach =
+          local && radiusFraction == NeckBendRadius ? b.Bends.Local : bendWithin(b, radiusFraction * scale);
+      }
+    }
+  }, SubRange(progress, 0.1, 1.0));
+
+  std::vector<RegionBoundary> boundaries;
+  boundaries.reserve(edges.size());
+  for (const BoundaryEdge& b : edges)
+  {
+    const double length = topo.EdgeLength(b.Edge);
+    const double reach = edges[b.ReachFrom].Bends.Reach, local = edges[b.LocalFrom].Bends.Local;
+    boundaries.push_back({ b.A, b.B, length, length * std::max(reach, 0.0), length * std::abs(reach),
+      length * std::max(local, 0.0), length * std::abs(local) });
   }
   return boundaries;
 }
@@ -367,7 +413,8 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
   RegionGraph graph(n);
   std::vector<double> convexBend(static_cast<std::size_t>(n), 0.0);
   std::vector<RegionBoundary> boundaries =
-    FineBoundaries(topo, V, fine, segmentComponentArea, options.MergeBendRadius, progress, convexBend);
+    FineBoundaries(topo, V, fine, segmentComponentArea, options.MergeBendRadius, options.NumberOfThreads, progress,
+      convexBend);
   graph.Build(boundaries);
   BoundaryWidening widening(topo, V, fine.FaceLabels, n, ThinPartWidening);
 

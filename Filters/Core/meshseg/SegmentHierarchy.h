@@ -131,12 +131,14 @@ constexpr double NeckBendRadius = 0.01;
 constexpr double BendReachMinCosine = 0.5;
 
 /**
- * On a mesh whose edges are shorter than half this fraction of the reach,
- * a boundary edge takes the bends measured at an edge of the same two
- * segments within this fraction of the reach (each side's faces are then
+ * On a mesh whose edges are shorter than half this fraction of a reach (the
+ * merge score's, MergeBendRadius, or the neck test's, NeckBendRadius), a
+ * boundary edge takes the bend at that reach measured at an edge of the
+ * same two segments within this fraction of it (each side's faces are then
  * almost the same), so that the walk over the reach is done for a few
  * edges per boundary and not for each: on millions of faces it was most of
- * the segmentation's time. Coarser meshes measure every edge.
+ * the segmentation's time. Coarser meshes measure every edge (at the neck
+ * test's reach, every mesh of the benchmark does, its finest copies too).
  */
 constexpr double BendSampleSpacing = 0.25;
 

@@ -194,6 +194,11 @@ struct SegmentationOptions
    */
   int NumberOfSegments = 0;
 
+  /// Threads of the boundary measurements and the refinement
+  /// (ResolveThreadCount: 0 automatic, 1 none). The result does not
+  /// depend on it.
+  int NumberOfThreads = 0;
+
   /// The paper's method without any addition: PathMode::ShortestPathThenCost,
   /// LengthTerm::Printed, ConvexityTest::MeanCurvature, weights as printed
   /// (w1 = w2 = 0.4 on convex edges, 0.05 otherwise, w3 = 0.01), no
