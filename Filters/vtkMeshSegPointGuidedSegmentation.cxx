@@ -205,6 +205,9 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
   options.Seeds = vtkMeshSegInternal::SeedOptionsOf(this);
   options.Segmentation = vtkMeshSegInternal::SegmentationOptionsOf(this);
   options.SmoothingIterations = this->SmoothingIterations;
+  options.NumberOfThreads = this->NumberOfThreads;
+  options.Curvature.NumberOfThreads = this->NumberOfThreads;
+  options.Segmentation.NumberOfThreads = this->NumberOfThreads;
   std::string error;
   if (!vtkMeshSegInternal::GivenMeshPoints(
         this->PreparedMesh(), this->SeedIds, input, picked, options.UserSeeds, error))

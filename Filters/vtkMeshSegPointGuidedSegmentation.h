@@ -81,7 +81,9 @@ public:
   /**
    * Feature points: FeaturePointMode (vtkMeshSegFeaturePoints' Mode),
    * NumberOfSamples, GeodesicMethod, ProxyFaces and NumberOfThreads, the
-   * properties of vtkMeshSegFeaturePoints.
+   * properties of vtkMeshSegFeaturePoints. NumberOfThreads also sets the
+   * threads of the topology, the curvature fits and the segment
+   * boundaries' measurements; no result depends on it.
    */
   vtkMeshSegFeaturePointProperties();
   vtkMeshSegNumberOfThreadsProperty();

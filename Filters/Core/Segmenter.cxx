@@ -88,14 +88,15 @@ void Segmenter::Run(Points V, Triangles F, const PipelineOptions& options, const
   // The first stage's range: the topology 0-40%, the noise estimate, the
   // smoothing 40-80%, the smoothed mesh's topology 80-100%.
   const double s0 = StageStart(0), s1 = StageStart(1), span = s1 - s0;
-  std::optional<TriMeshTopology> input(std::in_place, held->V, held->F, SubRange(progress, s0, s0 + 0.4 * span));
+  std::optional<TriMeshTopology> input(
+    std::in_place, held->V, held->F, SubRange(progress, s0, s0 + 0.4 * span), options.NumberOfThreads);
   const int iterations = SmoothingIterationsFor(*input, held->V, options);
   std::optional<TriMeshTopology> measured;
   if (iterations > 0)
   {
     r.SmoothedPoints = TaubinSmooth(*input, held->V, iterations, SubRange(progress, s0 + 0.4 * span, s0 + 0.8 * span));
     input.reset();
-    measured.emplace(r.SmoothedPoints, held->F, SubRange(progress, s0 + 0.8 * span, s1));
+    measured.emplace(r.SmoothedPoints, held->F, SubRange(progress, s0 + 0.8 * span, s1), options.NumberOfThreads);
   }
   r.SmoothingIterations = iterations;
   const Points& G = iterations > 0 ? r.SmoothedPoints : held->V;

@@ -352,3 +352,57 @@ TEST(Pipeline, GivenSeedsSkipTheSelection)
   o.UserSeeds = { -1 };
   EXPECT_THROW(RunPipeline(s.M.V, s.M.F, o), Error);
 }
+
+// On a mesh of many chunks for every shared-out pass (vertices in random
+// order, so that chunks cut through the surface anywhere), the topology,
+// the curvatures and the segmentation are the same, bit for bit, on one
+// thread and on three.
+TEST(Pipeline, SameForAnyThreadCountOnAFineMesh)
+{
+  const Shape s = Dumbbell(0.1);
+  std::vector<Index> newId;
+  const Mesh fine = meshseg::testing::Renumber(
+    meshseg::testing::SubdivideMidpoint(meshseg::testing::SubdivideMidpoint(s.M)), newId, 11);
+  ASSERT_GT(fine.V.rows(), 65536) << "too coarse for two chunks of the topology's vertex passes";
+
+  const TriMeshTopology t1(fine.V, fine.F, {}, 1), t3(fine.V, fine.F, {}, 3);
+  ASSERT_EQ(t1.NumEdges(), t3.NumEdges());
+  for (Index e = 0; e < t1.NumEdges(); ++e)
+  {
+    ASSERT_EQ(t1.EdgeVertices(e), t3.EdgeVertices(e));
+    ASSERT_TRUE(std::equal(t1.EdgeFaces(e).begin(), t1.EdgeFaces(e).end(), t3.EdgeFaces(e).begin(),
+      t3.EdgeFaces(e).end()));
+    ASSERT_EQ(t1.EdgeLength(e), t3.EdgeLength(e));
+  }
+  EXPECT_EQ(t1.NumBoundaryEdges(), t3.NumBoundaryEdges());
+  EXPECT_EQ(t1.NumNonManifoldEdges(), t3.NumNonManifoldEdges());
+  EXPECT_TRUE(t1.VertexNormals() == t3.VertexNormals());
+  EXPECT_TRUE(t1.FaceNormals() == t3.FaceNormals());
+  EXPECT_TRUE(t1.VertexAreas() == t3.VertexAreas());
+
+  PipelineOptions one, three;
+  for (PipelineOptions* o : { &one, &three })
+  {
+    const int n = o == &one ? 1 : 3;
+    o->NumberOfThreads = n;
+    o->Curvature.NumberOfThreads = n;
+    o->FeaturePoints.NumberOfThreads = n;
+    o->Segmentation.NumberOfThreads = n;
+  }
+  const PipelineResult a = RunPipeline(fine.V, fine.F, one);
+  const PipelineResult b = RunPipeline(fine.V, fine.F, three);
+  EXPECT_EQ(a.Curvature.MinCurvature, b.Curvature.MinCurvature);
+  EXPECT_EQ(a.Curvature.MaxCurvature, b.Curvature.MaxCurvature);
+  EXPECT_TRUE(a.Curvature.MaxDirection == b.Curvature.MaxDirection);
+  EXPECT_EQ(a.Curvature.NumWidened, b.Curvature.NumWidened);
+  EXPECT_EQ(a.Seeds.Seeds, b.Seeds.Seeds);
+  ASSERT_EQ(a.Segmentation.Merges.size(), b.Segmentation.Merges.size());
+  for (std::size_t i = 0; i < a.Segmentation.Merges.size(); ++i)
+  {
+    EXPECT_EQ(a.Segmentation.Merges[i].Into, b.Segmentation.Merges[i].Into);
+    EXPECT_EQ(a.Segmentation.Merges[i].From, b.Segmentation.Merges[i].From);
+    EXPECT_EQ(a.Segmentation.Merges[i].Score, b.Segmentation.Merges[i].Score);
+  }
+  EXPECT_EQ(a.Segmentation.FaceLabels, b.Segmentation.FaceLabels);
+  EXPECT_GE(a.Segmentation.NumberOfSegments, 2);
+}

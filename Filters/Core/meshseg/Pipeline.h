@@ -62,6 +62,10 @@ struct PipelineOptions
   /// The automatic smoothing's steps per squared estimate: the counts that
   /// measured best for noise of 0.3 and 0.6 mean edge lengths. Default 3000.
   double NoiseSmoothingScale = 3000.0;
+  /// Threads of the topology (ResolveThreadCount: 0 automatic, 1 none);
+  /// the other stages take theirs from their own options (Curvature,
+  /// FeaturePoints, Segmentation). No result depends on them.
+  int NumberOfThreads = 0;
 };
 
 /// A stage of RunPipeline and where its share of the progress range starts
