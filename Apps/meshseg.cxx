@@ -28,6 +28,11 @@
 #include "vtkPolyData.h"
 #include "vtkVersion.h"
 
+#include <climits>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -325,10 +330,26 @@ void PrintHelp(std::ostream& os)
   }
   os << "\nInput meshes: .off .ply .obj .stl .vtp .vtk (chosen by extension).\n";
 }
+/**
+ * Keeps the memory the stages free for the next ones. By default glibc maps
+ * each large array (a mesh's per-edge or per-face array) on its own and
+ * unmaps it when freed, so the next stage's arrays fault every page in
+ * again; on a virtual machine that was a sixth of the time at 8M faces.
+ * Served from the heap and never trimmed, freed arrays are reused; the
+ * peak is the same, and the process ends when the command does.
+ */
+void KeepFreedMemory()
+{
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
+#endif
+}
 } // namespace
 
 int main(int argc, char* argv[])
 {
+  KeepFreedMemory();
   if (argc < 2)
   {
     PrintHelp(std::cerr);
