@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -33,10 +34,13 @@ double AngularDistance(const TriMeshTopology& topo, const Points& V, Index f, In
   return (concave ? 1.0 : ConvexEta) * (1.0 - std::clamp(nf.dot(ng), -1.0, 1.0));
 }
 
-/// The neighbouring pairs (a < b) of segments, sorted.
-std::vector<std::pair<Index, Index>> NeighbourPairs(const TriMeshTopology& topo, const std::vector<Index>& flab)
+/// The neighbouring pairs (a < b) of segments, in order, each with the
+/// faces on its boundary (a face of a or b with a neighbour of the other
+/// across an edge), sorted.
+std::map<std::pair<Index, Index>, std::vector<Index>> BoundaryFacesByPair(
+  const TriMeshTopology& topo, const std::vector<Index>& flab)
 {
-  std::vector<std::pair<Index, Index>> pairs;
+  std::map<std::pair<Index, Index>, std::vector<Index>> pairs;
   for (Index e = 0; e < topo.NumEdges(); ++e)
   {
     const IndexRange ef = topo.EdgeFaces(e);
@@ -47,13 +51,18 @@ std::vector<std::pair<Index, Index>> NeighbourPairs(const TriMeshTopology& topo,
         const Index a = flab[ef[i]], b = flab[ef[j]];
         if (a != b)
         {
-          pairs.push_back({ std::min(a, b), std::max(a, b) });
+          std::vector<Index>& faces = pairs[{ std::min(a, b), std::max(a, b) }];
+          faces.push_back(ef[i]);
+          faces.push_back(ef[j]);
         }
       }
     }
   }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (auto& [pair, faces] : pairs)
+  {
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  }
   return pairs;
 }
 
@@ -65,12 +74,14 @@ struct Band
   std::vector<Index> Node;  ///< #F, node of a band face
 };
 
-/// The faces of a and b within `rings` rings of their shared boundary.
-void GrowBand(const TriMeshTopology& topo, const std::vector<Index>& flab, Index a, Index b, int rings, Band& band)
+/// The faces of a and b within `rings` rings of their shared boundary, whose
+/// faces are among `candidates` (sorted).
+void GrowBand(const TriMeshTopology& topo, const std::vector<Index>& flab, Index a, Index b, int rings,
+  const std::vector<Index>& candidates, Band& band)
 {
   const auto inPair = [&](Index g) { return flab[g] == a || flab[g] == b; };
   band.Faces.clear();
-  for (Index f = 0; f < topo.NumFaces(); ++f)
+  for (Index f : candidates)
   {
     if (!inPair(f))
     {
@@ -193,9 +204,19 @@ void RefineBoundaries(const TriMeshTopology& topo, const Points& V, SegmentLabel
   Band band;
   band.Depth.assign(static_cast<size_t>(topo.NumFaces()), -1);
   band.Node.assign(static_cast<size_t>(topo.NumFaces()), -1);
-  for (const auto& [a, b] : NeighbourPairs(topo, flab))
+  // A pair's boundary is where it was before any cut, or next to a face an
+  // earlier pair's cut may have relabelled (a face of its band): the faces
+  // looked at are those, not every face of the mesh for every pair.
+  std::vector<Index> touched, candidates;
+  std::vector<char> isTouched(static_cast<size_t>(topo.NumFaces()), 0);
+  for (const auto& [pair, boundary] : BoundaryFacesByPair(topo, flab))
   {
-    GrowBand(topo, flab, a, b, rings, band);
+    const auto [a, b] = pair;
+    candidates = boundary;
+    candidates.insert(candidates.end(), touched.begin(), touched.end());
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    GrowBand(topo, flab, a, b, rings, candidates, band);
     if (!band.Faces.empty())
     {
       CutBand(topo, V, flab, a, b, band);
@@ -203,6 +224,17 @@ void RefineBoundaries(const TriMeshTopology& topo, const Points& V, SegmentLabel
     for (Index f : band.Faces)
     {
       band.Depth[f] = -1;
+      for (int k = 0; k < 3; ++k)
+      {
+        for (Index g : topo.EdgeFaces(topo.FaceEdge(f, k)))
+        {
+          if (!isTouched[g])
+          {
+            isTouched[g] = 1;
+            touched.push_back(g);
+          }
+        }
+      }
     }
   }
   ConnectFaceSegments(topo, static_cast<Index>(labels.SeedIndex.size()), flab);

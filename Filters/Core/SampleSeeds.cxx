@@ -79,7 +79,17 @@ void AddSampleSeeds(const TriMeshTopology& topo, const Points& V, int count, See
   const std::vector<Index>& ringEdges = topo.OneRingEdgeIds();
   const ArcGraph graph = ArcGraph::OneRings(topo);
   const auto edgeLength = [&](Index, Index arc) { return topo.EdgeLength(ringEdges[arc]); };
-  const auto all = [](Index, const PathCost&) { return true; };
+  // Each search settles up to the whole mesh: the callback is asked every
+  // so many vertices, so that an abort does not wait for the search.
+  double fraction = 0.0;
+  Index settled = 0;
+  const auto all = [&](Index, const PathCost&) {
+    if (++settled % 65536 == 0)
+    {
+      ReportProgress(progress, fraction);
+    }
+    return true;
+  };
   std::vector<char> isSeed(static_cast<std::size_t>(nv), 0);
   std::vector<char> seeded(static_cast<std::size_t>(nc), 0);
   for (Index s : seeds.Seeds)
@@ -158,7 +168,8 @@ void AddSampleSeeds(const TriMeshTopology& topo, const Points& V, int count, See
       seeds.Roles.push_back(SeedRole::Sample);
       search.AddSource(next);
       search.Run(graph, edgeLength, all);
-      ReportProgress(progress, static_cast<double>(++done) / total);
+      fraction = static_cast<double>(++done) / total;
+      ReportProgress(progress, fraction);
     }
   }
 }
