@@ -17,6 +17,19 @@ namespace meshseg
 namespace
 {
 
+/// Face centroids, computed where they are needed: an array of them was the
+/// largest of the merge order's on millions of faces.
+struct FaceCentroids
+{
+  const Points& V;
+  const Triangles& F;
+
+  Eigen::RowVector3d operator()(Index f) const
+  {
+    return (this->V.row(this->F(f, 0)) + this->V.row(this->F(f, 1)) + this->V.row(this->F(f, 2))) / 3.0;
+  }
+};
+
 /**
  * The faces around mesh edge `e` whose bend is measured: the faces with a
  * vertex of e, and with `radius` > 0 also the faces of fine segments a and b
@@ -25,7 +38,7 @@ namespace
  * BendReachMinCosine of the normal of that segment's face at e. `stamp` (one
  * entry per face, none equal to `mark` on entry) marks the faces taken.
  */
-void FacesAroundEdge(const TriMeshTopology& topo, const Points& V, const Points& centroids,
+void FacesAroundEdge(const TriMeshTopology& topo, const Points& V, const FaceCentroids& centroids,
   const std::vector<Index>& faceLabels, Index e, Index a, Index b, double radius, std::vector<Index>& stamp,
   Index mark, std::vector<Index>& faces)
 {
@@ -66,7 +79,7 @@ void FacesAroundEdge(const TriMeshTopology& topo, const Points& V, const Points&
     {
       for (Index g : topo.EdgeFaces(topo.FaceEdge(f, k)))
       {
-        if (stamp[g] != mark && faceLabels[g] == faceLabels[f] && (centroids.row(g) - middle).squaredNorm() <= r2 &&
+        if (stamp[g] != mark && faceLabels[g] == faceLabels[f] && (centroids(g) - middle).squaredNorm() <= r2 &&
           topo.FaceNormals().row(g).dot(sideNormal[faceLabels[g] == a ? 0 : 1]) >= BendReachMinCosine)
         {
           stamp[g] = mark;
@@ -86,7 +99,7 @@ void FacesAroundEdge(const TriMeshTopology& topo, const Points& V, const Points&
  * faces' only, so that a crease that the cut touches at one end (where the
  * pieces of a flat disc meet its rim) does not bend the cut.
  */
-double BendAcross(const TriMeshTopology& topo, const Points& centroids, const std::vector<Index>& faceLabels,
+double BendAcross(const TriMeshTopology& topo, const FaceCentroids& centroids, const std::vector<Index>& faceLabels,
   Index a, Index b, const std::vector<Index>& faces)
 {
   Eigen::RowVector3d normal[2] = { Eigen::RowVector3d::Zero(), Eigen::RowVector3d::Zero() };
@@ -101,7 +114,7 @@ double BendAcross(const TriMeshTopology& topo, const Points& centroids, const st
       continue;
     }
     normal[side] += A * topo.FaceNormals().row(f);
-    centroid[side] += A * centroids.row(f);
+    centroid[side] += A * centroids(f);
     area[side] += A;
   }
   const double na = normal[0].norm(), nb = normal[1].norm();
@@ -156,11 +169,7 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
   std::vector<double>& convexBend)
 {
   const Triangles& F = topo.OrientedFaces();
-  Points centroids(topo.NumFaces(), 3);
-  for (Index f = 0; f < topo.NumFaces(); ++f)
-  {
-    centroids.row(f) = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
-  }
+  const FaceCentroids centroids{ V, F };
   const auto middleOf = [&](Index e) {
     return Eigen::RowVector3d(0.5 * (V.row(topo.EdgeVertices(e)[0]) + V.row(topo.EdgeVertices(e)[1])));
   };
@@ -181,7 +190,7 @@ std::vector<RegionBoundary> FineBoundaries(const TriMeshTopology& topo, const Po
       const Eigen::RowVector3d nf = topo.FaceNormals().row(ef[0]), ng = topo.FaceNormals().row(ef[1]);
       const double turn = topo.EdgeLength(e) * std::acos(std::clamp(nf.dot(ng), -1.0, 1.0));
       // Convex when the normals turn away from each other, as in BendAcross.
-      const bool convex = (ng - nf).dot(centroids.row(ef[1]) - centroids.row(ef[0])) >= 0.0;
+      const bool convex = (ng - nf).dot(centroids(ef[1]) - centroids(ef[0])) >= 0.0;
       convexBend[fine.FaceLabels[ef[0]]] += convex ? turn : -turn;
     }
     for (Index k = 1; k < ef.size(); ++k)

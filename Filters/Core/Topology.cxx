@@ -412,28 +412,27 @@ void TriMeshTopology::Orient(const Points& V, const Triangles& F)
 
 void TriMeshTopology::BuildGeometry(const Points& V, int threads)
 {
-  FNormals.setZero(NumF, 3);
-  FAreas.setZero(NumF);
-  VNormals.setZero(NumV, 3);
-  VAreas.setZero(NumV);
-  VMeanEdge.setZero(NumV);
-  // Each face's doubled area vector; the vertices then add their faces' in
-  // increasing face order (VertexFaces), the same sums on any thread count.
-  Points cross(NumF, 3);
+  FNormals.resize(NumF, 3);
+  FAreas.resize(NumF);
+  VNormals.resize(NumV, 3);
+  VAreas.resize(NumV);
+  VMeanEdge.resize(NumV);
+  // Face f's doubled area vector (|c| = 2 * area).
+  const auto cross = [&](Index f) {
+    const Eigen::RowVector3d p0 = V.row(OFaces(f, 0));
+    return Eigen::RowVector3d((V.row(OFaces(f, 1)) - p0).cross(V.row(OFaces(f, 2)) - p0));
+  };
   ParallelFor(NumF, 1 << 16, threads, [&](const ParallelChunk& chunk) {
     for (Index f = chunk.Begin; f < chunk.End; ++f)
     {
-      const Eigen::RowVector3d p0 = V.row(OFaces(f, 0));
-      const Eigen::RowVector3d c = (V.row(OFaces(f, 1)) - p0).cross(V.row(OFaces(f, 2)) - p0);
-      cross.row(f) = c;
+      const Eigen::RowVector3d c = cross(f);
       const double n2 = c.norm();
       FAreas[f] = 0.5 * n2;
-      if (n2 > 0.0)
-      {
-        FNormals.row(f) = c / n2;
-      }
+      FNormals.row(f) = n2 > 0.0 ? Eigen::RowVector3d(c / n2) : Eigen::RowVector3d::Zero();
     }
   });
+  // Each vertex adds its faces' area vectors and areas in increasing face
+  // order (VertexFaces): the same sums on any thread count.
   ParallelFor(NumV, 1 << 16, threads, [&](const ParallelChunk& chunk) {
     for (Index v = chunk.Begin; v < chunk.End; ++v)
     {
@@ -441,22 +440,19 @@ void TriMeshTopology::BuildGeometry(const Points& V, int threads)
       double area = 0.0;
       for (Index f : VertexFaces(v))
       {
-        sum += cross.row(f); // area-weighted (|c| = 2 * area)
+        sum += cross(f); // area-weighted
         area += FAreas[f] / 3.0;
       }
       const double n = sum.norm();
       VNormals.row(v) = n > 0.0 ? Eigen::RowVector3d(sum / n) : sum;
       VAreas[v] = area;
       const IndexRange re = OneRingEdges(v);
-      if (!re.empty())
+      double s = 0.0;
+      for (Index e : re)
       {
-        double s = 0.0;
-        for (Index e : re)
-        {
-          s += EdgeLengths[e];
-        }
-        VMeanEdge[v] = s / re.size();
+        s += EdgeLengths[e];
       }
+      VMeanEdge[v] = re.empty() ? 0.0 : s / re.size();
     }
   });
 }
