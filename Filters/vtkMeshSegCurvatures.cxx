@@ -36,7 +36,8 @@ int vtkMeshSegCurvatures::ExecuteMesh(
     this->UpdateProgress(0.0);
     const meshseg::TriMeshTopology topology(V, F);
     this->UpdateProgress(0.1);
-    const meshseg::CurvatureOptions options = vtkMeshSegInternal::CurvatureOptionsOf(this);
+    meshseg::CurvatureOptions options = vtkMeshSegInternal::CurvatureOptionsOf(this);
+    options.ComputeDirections = this->ComputePrincipalDirections;
     result = meshseg::ComputeCurvatures(
       topology, V, options, vtkMeshSegInternal::MakeProgress(this, 0.1, 1.0));
   }

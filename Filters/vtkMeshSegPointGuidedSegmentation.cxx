@@ -207,6 +207,7 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
   options.SmoothingIterations = this->SmoothingIterations;
   options.NumberOfThreads = this->NumberOfThreads;
   options.Curvature.NumberOfThreads = this->NumberOfThreads;
+  options.Curvature.ComputeDirections = false; // not among the output's arrays
   options.Segmentation.NumberOfThreads = this->NumberOfThreads;
   std::string error;
   if (!vtkMeshSegInternal::GivenMeshPoints(

@@ -261,8 +261,11 @@ void FitVertex(const TriMeshTopology& topo, const Points& V, const CurvatureOpti
     (std::abs(kmin) * h < kFlatTolerance && std::abs(kmax) * h < kFlatTolerance);
   // atan2 form of (2/pi) atan((kmax+kmin)/(kmax-kmin)); kmax - kmin >= 0.
   res.ShapeIndex[v] = flat ? 0.0 : (2.0 / kPi) * std::atan2(kmax + kmin, kmax - kmin);
-  res.MinDirection.row(v) = dmin.transpose();
-  res.MaxDirection.row(v) = dmax.transpose();
+  if (options.ComputeDirections)
+  {
+    res.MinDirection.row(v) = dmin.transpose();
+    res.MaxDirection.row(v) = dmax.transpose();
+  }
 }
 
 } // namespace
@@ -293,8 +296,11 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
   res.Gauss.assign(nv, 0.0);
   res.Absolute.assign(nv, 0.0);
   res.ShapeIndex.assign(nv, 0.0);
-  res.MinDirection.setZero(nv, 3);
-  res.MaxDirection.setZero(nv, 3);
+  if (options.ComputeDirections)
+  {
+    res.MinDirection.setZero(nv, 3);
+    res.MaxDirection.setZero(nv, 3);
+  }
 
   // Each worker's ring search state: visited stamps (= current vertex id)
   // and the ring buffer with level boundaries.

@@ -431,3 +431,20 @@ TEST(Curvature, PSBMeshNoNaNAndTiming)
   }
   EXPECT_EQ(meshes, 18);
 }
+
+// Without directions the same curvatures, and no direction arrays.
+TEST(Curvature, DirectionsOnlyWhenAsked)
+{
+  const auto m = meshseg::testing::Torus(2.0, 0.5, 48, 16);
+  const TriMeshTopology topo(m.V, m.F);
+  CurvatureOptions without;
+  without.ComputeDirections = false;
+  const CurvatureResult a = ComputeCurvatures(topo, m.V);
+  const CurvatureResult b = ComputeCurvatures(topo, m.V, without);
+  EXPECT_EQ(a.MinDirection.rows(), m.V.rows());
+  EXPECT_EQ(b.MinDirection.rows(), 0);
+  EXPECT_EQ(b.MaxDirection.rows(), 0);
+  EXPECT_EQ(a.MinCurvature, b.MinCurvature);
+  EXPECT_EQ(a.MaxCurvature, b.MaxCurvature);
+  EXPECT_EQ(a.ShapeIndex, b.ShapeIndex);
+}

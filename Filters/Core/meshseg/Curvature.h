@@ -84,6 +84,10 @@ struct CurvatureOptions
   /// Threads of the fits (ResolveThreadCount: 0 automatic, 1 none). The
   /// result does not depend on it.
   int NumberOfThreads = 0;
+  /// Whether CurvatureResult::MinDirection and MaxDirection are filled;
+  /// when false they are left empty (no later stage of the method reads
+  /// them, and at millions of vertices they are large). Default true.
+  bool ComputeDirections = true;
 };
 
 /// Per-vertex curvature quantities (all arrays have #V entries / rows).
@@ -95,8 +99,10 @@ struct CurvatureResult
   std::vector<double> Gauss;        ///< kmin * kmax
   std::vector<double> Absolute;     ///< |kmin| + |kmax|
   std::vector<double> ShapeIndex;   ///< in [-1, 1], see the file documentation
-  Points MinDirection;              ///< #V by 3 unit principal direction of kmin
-  Points MaxDirection;              ///< #V by 3 unit principal direction of kmax
+  /// #V by 3 unit principal direction of kmin (0 rows unless
+  /// CurvatureOptions::ComputeDirections).
+  Points MinDirection;
+  Points MaxDirection; ///< the same for kmax
   /// Number of vertices that needed NumberOfRings + 1 rings.
   Index NumWidened = 0;
   /// Number of vertices fitted without linear terms as a fallback.
