@@ -20,15 +20,12 @@
 
 //------------------------------------------------------------------------------
 vtkMeshSegMeshAlgorithm::vtkMeshSegMeshAlgorithm()
-  : Prepared(new vtkMeshSegPreparedMesh)
+  : Prepared(std::make_shared<vtkMeshSegPreparedMesh>())
 {
 }
 
 //------------------------------------------------------------------------------
-vtkMeshSegMeshAlgorithm::~vtkMeshSegMeshAlgorithm()
-{
-  delete this->Prepared;
-}
+vtkMeshSegMeshAlgorithm::~vtkMeshSegMeshAlgorithm() = default;
 
 //------------------------------------------------------------------------------
 int vtkMeshSegMeshAlgorithm::RequestData(
@@ -107,17 +104,19 @@ int vtkMeshSegMeshAlgorithm::RequestData(
     return 0;
   }
 
+  this->Prepared = std::make_shared<vtkMeshSegPreparedMesh>();
   vtkMeshSegPreparedMesh& prepared = *this->Prepared;
-  prepared = vtkMeshSegPreparedMesh();
   prepared.NumberOfInputPoints = input->GetNumberOfPoints();
   const bool identity = triangles && input->GetNumberOfVerts() == 0 &&
     input->GetNumberOfLines() == 0 && !clean.Changed();
   int result = 1;
   if (identity)
   {
-    // Computed on the input as it is.
+    // Computed on the input as it is; the clean copy and its maps are not
+    // needed (on millions of faces they are hundreds of megabytes).
     prepared.V = std::move(V);
     prepared.F = std::move(F);
+    clean = meshseg::CleanMeshResult();
     result = this->ExecuteMesh(input, points, output, secondOutput);
   }
   else

@@ -47,6 +47,8 @@
 #include "MeshSegFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for std::shared_ptr
+
 class vtkDataSet;
 class vtkPolyData;
 struct vtkMeshSegPreparedMesh;
@@ -179,6 +181,11 @@ protected:
 
   /// The mesh being computed on (valid during ExecuteMesh).
   const vtkMeshSegPreparedMesh& PreparedMesh() const { return *this->Prepared; }
+#ifndef __VTK_WRAP__
+  /// The same, to share: each execution prepares a new one, so a shared
+  /// one stays as it was.
+  std::shared_ptr<const vtkMeshSegPreparedMesh> SharedPreparedMesh() const { return this->Prepared; }
+#endif
 
   bool MergeDuplicatePoints = true;
   bool RemoveDegenerateFaces = true;
@@ -189,7 +196,7 @@ private:
   vtkMeshSegMeshAlgorithm(const vtkMeshSegMeshAlgorithm&) = delete;
   void operator=(const vtkMeshSegMeshAlgorithm&) = delete;
 
-  vtkMeshSegPreparedMesh* Prepared;
+  std::shared_ptr<vtkMeshSegPreparedMesh> Prepared;
 };
 
 #endif

@@ -245,7 +245,10 @@ int vtkMeshSegPointGuidedSegmentation::ExecuteMesh(
     auto fresh = std::make_unique<CachedStages>();
     try
     {
-      fresh->Stages.Run(this->PreparedMesh().V, this->PreparedMesh().F, options,
+      // The Segmenter shares the prepared mesh rather than copying it.
+      const std::shared_ptr<const vtkMeshSegPreparedMesh> prepared = this->SharedPreparedMesh();
+      fresh->Stages.Run(std::shared_ptr<const meshseg::Points>(prepared, &prepared->V),
+        std::shared_ptr<const meshseg::Triangles>(prepared, &prepared->F), options,
         vtkMeshSegInternal::MakeProgress(this));
     }
     catch (const meshseg::Aborted&)

@@ -31,21 +31,15 @@ EdgeCosts ComputeEdgeCosts(const TriMeshTopology& topo, const Points& V,
   }
 
   // Per-vertex quantities: the kmin / kabs ratio of eq. 13 and convexity.
-  std::vector<double> ratio(static_cast<size_t>(nv), 0.0);
-  std::vector<char> vertexConvex(static_cast<size_t>(nv), 1);
-  for (Index v = 0; v < nv; ++v)
-  {
+  const auto ratio = [&curvature](Index v) {
     const double kabs = curvature.Absolute[v];
-    ratio[v] = kabs > 0.0 ? curvature.MinCurvature[v] / kabs : 0.0;
-    if (options.Convexity == ConvexityTest::MeanCurvature)
-    {
-      vertexConvex[v] = curvature.Mean[v] >= 0.0;
-    }
-    else if (options.Convexity == ConvexityTest::ShapeIndex)
-    {
-      vertexConvex[v] = curvature.ShapeIndex[v] >= 0.0;
-    }
-  }
+    return kabs > 0.0 ? curvature.MinCurvature[v] / kabs : 0.0;
+  };
+  const auto vertexConvex = [&curvature, &options](Index v) {
+    return options.Convexity == ConvexityTest::MeanCurvature ? curvature.Mean[v] >= 0.0
+      : options.Convexity == ConvexityTest::ShapeIndex       ? curvature.ShapeIndex[v] >= 0.0
+                                                              : true;
+  };
 
   EdgeCosts out;
   out.Cost.resize(static_cast<size_t>(ne));
@@ -66,7 +60,7 @@ EdgeCosts ComputeEdgeCosts(const TriMeshTopology& topo, const Points& V,
       const bool bendConvex = (nq - np).dot(pq) >= 0.0;
       const bool convex = options.Convexity == ConvexityTest::DihedralAngle
         ? bendConvex
-        : vertexConvex[p] && vertexConvex[q];
+        : vertexConvex(p) && vertexConvex(q);
       const double w1 = convex ? options.ConvexLengthWeight : options.ConcaveLengthWeight;
       const double w2 = convex ? options.ConvexAngleWeight : options.ConcaveAngleWeight;
 
@@ -85,7 +79,7 @@ EdgeCosts ComputeEdgeCosts(const TriMeshTopology& topo, const Points& V,
       // Eq. 12 read as log(1 + theta / pi).
       const double dangle = std::log1p(theta / kPi);
       // Eqs. 13, 14 (magnitude form of the second branch, see Segmentation.h).
-      const double fcur = ratio[p] - ratio[q];
+      const double fcur = ratio(p) - ratio(q);
       const double corr = curvature.ShapeIndex[p] * curvature.ShapeIndex[q] < 0.0
         ? std::exp(std::abs(fcur)) + 1.0
         : std::abs(fcur) / (1.0 + std::abs(fcur));

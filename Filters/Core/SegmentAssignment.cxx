@@ -38,7 +38,7 @@ SeedAssignment LeastCostPaths(const TriMeshTopology& topo, const std::vector<dou
       }
       return true;
     });
-  return { search.Costs(), search.SourceLabels() };
+  return { search.ReleaseCosts(), search.ReleaseSourceLabels() };
 }
 
 /// The paper's reading: per seed, D along the shortest path tree by length.

@@ -19,8 +19,8 @@ namespace meshseg
 
 struct Segmenter::Held
 {
-  Points V;
-  Triangles F;
+  std::shared_ptr<const Points> V;
+  std::shared_ptr<const Triangles> F;
   PipelineResult Result;
   /// The seeds the segmentation grew from: the selected or given ones, or
   /// the fallback when the selection found none (see Run).
@@ -74,8 +74,19 @@ Segmenter& Segmenter::operator=(Segmenter&&) noexcept = default;
 
 void Segmenter::Run(Points V, Triangles F, const PipelineOptions& options, const ProgressCallback& progress)
 {
+  Run(std::make_shared<const Points>(std::move(V)), std::make_shared<const Triangles>(std::move(F)), options,
+    progress);
+}
+
+void Segmenter::Run(std::shared_ptr<const Points> V, std::shared_ptr<const Triangles> F,
+  const PipelineOptions& options, const ProgressCallback& progress)
+{
   using Clock = std::chrono::steady_clock;
   Clear();
+  if (!V || !F)
+  {
+    throw Error("Segmenter::Run: no mesh given");
+  }
   auto held = std::make_unique<Held>();
   held->V = std::move(V);
   held->F = std::move(F);
@@ -89,17 +100,17 @@ void Segmenter::Run(Points V, Triangles F, const PipelineOptions& options, const
   // smoothing 40-80%, the smoothed mesh's topology 80-100%.
   const double s0 = StageStart(0), s1 = StageStart(1), span = s1 - s0;
   std::optional<TriMeshTopology> input(
-    std::in_place, held->V, held->F, SubRange(progress, s0, s0 + 0.4 * span), options.NumberOfThreads);
-  const int iterations = SmoothingIterationsFor(*input, held->V, options);
+    std::in_place, *held->V, *held->F, SubRange(progress, s0, s0 + 0.4 * span), options.NumberOfThreads);
+  const int iterations = SmoothingIterationsFor(*input, *held->V, options);
   std::optional<TriMeshTopology> measured;
   if (iterations > 0)
   {
-    r.SmoothedPoints = TaubinSmooth(*input, held->V, iterations, SubRange(progress, s0 + 0.4 * span, s0 + 0.8 * span));
+    r.SmoothedPoints = TaubinSmooth(*input, *held->V, iterations, SubRange(progress, s0 + 0.4 * span, s0 + 0.8 * span));
     input.reset();
-    measured.emplace(r.SmoothedPoints, held->F, SubRange(progress, s0 + 0.8 * span, s1), options.NumberOfThreads);
+    measured.emplace(r.SmoothedPoints, *held->F, SubRange(progress, s0 + 0.8 * span, s1), options.NumberOfThreads);
   }
   r.SmoothingIterations = iterations;
-  const Points& G = iterations > 0 ? r.SmoothedPoints : held->V;
+  const Points& G = iterations > 0 ? r.SmoothedPoints : *held->V;
   const TriMeshTopology& topo = iterations > 0 ? *measured : *input;
   const auto t1 = Clock::now();
   ReportProgress(progress, StageStart(1));
@@ -119,7 +130,7 @@ void Segmenter::Run(Points V, Triangles F, const PipelineOptions& options, const
       // The solver's set-up (the heat method's factorisations) reports the
       // first third of the stage.
       const double s2 = StageStart(2), s3 = StageStart(3), setUp = s2 + (s3 - s2) / 3.0;
-      GeodesicSolver solver(topo, G, held->F, options.FeaturePoints.Method, options.FeaturePoints.NumberOfThreads,
+      GeodesicSolver solver(topo, G, *held->F, options.FeaturePoints.Method, options.FeaturePoints.NumberOfThreads,
         SubRange(progress, s2, setUp));
       r.FeaturePoints = ComputeFeaturePoints(solver, G, options.FeaturePoints, SubRange(progress, setUp, s3));
     }
@@ -179,7 +190,7 @@ void Segmenter::Recut(const SegmentationOptions& options)
   Check("Recut");
   if (!Data->Topology)
   {
-    Data->Topology = std::make_unique<TriMeshTopology>(MeasuredPoints(), Data->F);
+    Data->Topology = std::make_unique<TriMeshTopology>(MeasuredPoints(), *Data->F);
   }
   RecutSegmentation(*Data->Topology, MeasuredPoints(), Data->Result.Segmentation, Data->Seeds, options);
 }
@@ -201,19 +212,19 @@ PipelineResult Segmenter::TakeResult()
 const Points& Segmenter::InputPoints() const
 {
   Check("InputPoints");
-  return Data->V;
+  return *Data->V;
 }
 
 const Triangles& Segmenter::Faces() const
 {
   Check("Faces");
-  return Data->F;
+  return *Data->F;
 }
 
 const Points& Segmenter::MeasuredPoints() const
 {
   Check("MeasuredPoints");
-  return Data->Result.SmoothingIterations > 0 ? Data->Result.SmoothedPoints : Data->V;
+  return Data->Result.SmoothingIterations > 0 ? Data->Result.SmoothedPoints : *Data->V;
 }
 
 void Segmenter::Clear()

@@ -124,3 +124,25 @@ TEST(Segmenter, TakeResultLeavesNone)
   EXPECT_FALSE(segmenter.HasResult());
   EXPECT_EQ(taken.Segmentation.FaceLabels, RunPipeline(m.V, m.F).Segmentation.FaceLabels);
 }
+
+// A shared mesh is held as it is, not copied, and gives the results of a
+// Run on a copy, re-cuts included.
+TEST(Segmenter, SharesAGivenMesh)
+{
+  const Mesh m = meshseg::testing::Capsule(0.5, 2.0);
+  const auto V = std::make_shared<const Points>(m.V);
+  const auto F = std::make_shared<const Triangles>(m.F);
+  Segmenter shared, copied;
+  shared.Run(V, F, PipelineOptions());
+  copied.Run(m.V, m.F, PipelineOptions());
+  EXPECT_EQ(&shared.InputPoints(), V.get());
+  EXPECT_EQ(&shared.Faces(), F.get());
+  EXPECT_EQ(shared.Result().Segmentation.FaceLabels, copied.Result().Segmentation.FaceLabels);
+  SegmentationOptions two;
+  two.NumberOfSegments = 2;
+  shared.Recut(two);
+  copied.Recut(two);
+  EXPECT_EQ(shared.Result().Segmentation.FaceLabels, copied.Result().Segmentation.FaceLabels);
+  EXPECT_THROW(shared.Run(nullptr, F, PipelineOptions()), Error);
+  EXPECT_FALSE(shared.HasResult());
+}

@@ -53,6 +53,12 @@ public:
    */
   void Run(Points V, Triangles F, const PipelineOptions& options, const ProgressCallback& progress = {});
 
+  /// The same on a mesh the Segmenter shares with the caller instead of
+  /// holding a copy (on millions of faces the copy is hundreds of
+  /// megabytes); neither may change it while the Segmenter holds it.
+  void Run(std::shared_ptr<const Points> V, std::shared_ptr<const Triangles> F, const PipelineOptions& options,
+    const ProgressCallback& progress = {});
+
   /// Whether a Run succeeded (and so Result and Recut can be used).
   bool HasResult() const;
 

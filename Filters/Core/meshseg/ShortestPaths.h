@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace meshseg
@@ -140,6 +141,10 @@ public:
   const std::vector<double>& SecondaryCosts() const { return this->Second; }
   /// Source label per vertex, -1 if unreached (empty unless Fields::Labels).
   const std::vector<Index>& SourceLabels() const { return this->Label; }
+  /// The primary costs and the source labels moved out, for a search done
+  /// with: it must not be used again.
+  std::vector<double> ReleaseCosts() { return std::move(this->Cost); }
+  std::vector<Index> ReleaseSourceLabels() { return std::move(this->Label); }
   /// The vertex and the arc each vertex was reached by, -1 for sources and
   /// unreached vertices (empty unless Fields::Parents).
   const std::vector<Index>& ParentVertices() const { return this->Parent; }
