@@ -194,7 +194,8 @@ bool CutBand(const TriMeshTopology& topo, const Points& V, std::vector<Index>& f
 
 } // namespace
 
-void RefineBoundaries(const TriMeshTopology& topo, const Points& V, SegmentLabels& labels, int rings)
+void RefineBoundaries(
+  const TriMeshTopology& topo, const Points& V, SegmentLabels& labels, int rings, const ProgressCallback& progress)
 {
   if (rings <= 0 || topo.NumFaces() == 0)
   {
@@ -209,8 +210,12 @@ void RefineBoundaries(const TriMeshTopology& topo, const Points& V, SegmentLabel
   // looked at are those, not every face of the mesh for every pair.
   std::vector<Index> touched, candidates;
   std::vector<char> isTouched(static_cast<size_t>(topo.NumFaces()), 0);
-  for (const auto& [pair, boundary] : BoundaryFacesByPair(topo, flab))
+  const auto pairs = BoundaryFacesByPair(topo, flab);
+  ReportProgress(progress, 0.1);
+  std::size_t done = 0;
+  for (const auto& [pair, boundary] : pairs)
   {
+    ReportProgress(progress, 0.1 + 0.8 * static_cast<double>(done++) / static_cast<double>(pairs.size()));
     const auto [a, b] = pair;
     candidates = boundary;
     candidates.insert(candidates.end(), touched.begin(), touched.end());
@@ -237,11 +242,14 @@ void RefineBoundaries(const TriMeshTopology& topo, const Points& V, SegmentLabel
       }
     }
   }
-  ConnectFaceSegments(topo, static_cast<Index>(labels.SeedIndex.size()), flab);
+  ReportProgress(progress, 0.9);
+  ConnectFaceSegments(topo, static_cast<Index>(labels.SeedIndex.size()), flab, SubRange(progress, 0.9, 0.97));
   MatchVertexLabels(topo, flab, labels.VertexLabels);
+  ReportProgress(progress, 1.0);
 }
 
-Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, double fraction)
+Index AbsorbSmallSegments(
+  const TriMeshTopology& topo, SegmentLabels& labels, double fraction, const ProgressCallback& progress)
 {
   const Index n = static_cast<Index>(labels.SeedIndex.size());
   if (!(fraction > 0.0) || n < 2)
@@ -250,6 +258,7 @@ Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, do
   }
   std::vector<Index>& flab = labels.FaceLabels;
   const LabelAreas areas = AreasOfLabels(topo, flab, n);
+  ReportProgress(progress, 0.2);
   std::vector<double> area = areas.Area;
   std::vector<double> threshold(static_cast<size_t>(n));
   for (Index l = 0; l < n; ++l)
@@ -259,6 +268,7 @@ Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, do
   // The small-segment rule of the merge hierarchy, on the refined labels.
   RegionGraph graph(n);
   std::vector<RegionBoundary> boundaries = LabelBoundaries(topo, flab);
+  ReportProgress(progress, 0.6);
   graph.Build(boundaries);
   Index removed = 0;
   for (Index small; (small = SmallestRegionBelow(graph, area, threshold)) >= 0; ++removed)
@@ -281,6 +291,7 @@ Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, do
       seedIndex.push_back(labels.SeedIndex[l]);
     }
   }
+  ReportProgress(progress, 0.8);
   for (Index& l : flab)
   {
     l = renumber[graph.Find(l)];

@@ -73,7 +73,8 @@ std::uint64_t Mix(std::uint64_t x)
  * the hash, only its speed does.
  */
 template <typename Hash, typename Same>
-void FirstOccurrence(Index n, const Hash& hash, const Same& same, std::vector<Index>& first)
+void FirstOccurrence(
+  Index n, const Hash& hash, const Same& same, std::vector<Index>& first, const ProgressCallback& progress)
 {
   std::size_t capacity = 16;
   while (capacity < 2 * static_cast<std::size_t>(n))
@@ -84,6 +85,10 @@ void FirstOccurrence(Index n, const Hash& hash, const Same& same, std::vector<In
   const std::size_t mask = capacity - 1;
   for (Index i = 0; i < n; ++i)
   {
+    if (i % (1 << 20) == 0)
+    {
+      ReportProgress(progress, static_cast<double>(i) / static_cast<double>(n));
+    }
     std::size_t slot = static_cast<std::size_t>(hash(i)) & mask;
     for (;;)
     {
@@ -136,7 +141,7 @@ void CheckInput(const Points& V, const Triangles& F)
 
 /// Merges points of equal coordinates (MergeDuplicatePoints): the point
 /// maps, MergedPoints and r.V.
-void MergePoints(const Points& V, const CleanOptions& options, CleanMeshResult& r)
+void MergePoints(const Points& V, const CleanOptions& options, CleanMeshResult& r, const ProgressCallback& progress)
 {
   const Index nv = static_cast<Index>(V.rows());
   // Points: merge those of equal coordinates into the smallest id.
@@ -160,7 +165,7 @@ void MergePoints(const Points& V, const CleanOptions& options, CleanMeshResult& 
       return bits(i, 0) == bits(j, 0) && bits(i, 1) == bits(j, 1) && bits(i, 2) == bits(j, 2);
     };
     // In id order: each point becomes the first one of its coordinates.
-    FirstOccurrence(nv, hash, same, representative);
+    FirstOccurrence(nv, hash, same, representative, progress);
   }
   for (Index i = 0; i < nv; ++i)
   {
@@ -234,7 +239,7 @@ FaceVertices ClassifyFaces(const Triangles& F, const CleanOptions& options, Clea
 /// For each kept face repeating an earlier kept face's vertices, that
 /// earlier face (-1 otherwise); such faces are marked Duplicate.
 std::vector<Index> FindRepeatedFaces(
-  const FaceVertices& faces, const CleanOptions& options, CleanMeshResult& r)
+  const FaceVertices& faces, const CleanOptions& options, CleanMeshResult& r, const ProgressCallback& progress)
 {
   const Index nf = static_cast<Index>(faces.size());
   std::vector<Index> repeats(static_cast<std::size_t>(nf), -1);
@@ -261,8 +266,9 @@ std::vector<Index> FindRepeatedFaces(
     const auto same = [&sorted](Index i, Index j) {
       return sorted[static_cast<std::size_t>(i)] == sorted[static_cast<std::size_t>(j)];
     };
+    ReportProgress(progress, 0.3);
     std::vector<Index> first(kept.size());
-    FirstOccurrence(static_cast<Index>(kept.size()), hash, same, first);
+    FirstOccurrence(static_cast<Index>(kept.size()), hash, same, first, SubRange(progress, 0.3, 1.0));
     for (std::size_t i = 0; i < kept.size(); ++i)
     {
       if (first[i] != static_cast<Index>(i))
@@ -421,13 +427,16 @@ CleanMeshResult CleanMesh(
 {
   ReportProgress(progress, 0.0);
   CheckInput(V, F);
+  ReportProgress(progress, 0.1);
   CleanMeshResult r;
-  MergePoints(V, options, r);
-  ReportProgress(progress, 0.4);
+  MergePoints(V, options, r, SubRange(progress, 0.1, 0.3));
+  ReportProgress(progress, 0.3);
   const FaceVertices faces = ClassifyFaces(F, options, r);
-  const std::vector<Index> repeats = FindRepeatedFaces(faces, options, r);
-  ReportProgress(progress, 0.7);
+  ReportProgress(progress, 0.5);
+  const std::vector<Index> repeats = FindRepeatedFaces(faces, options, r, SubRange(progress, 0.5, 0.8));
+  ReportProgress(progress, 0.8);
   const std::vector<Index> firstFace = KeepFaces(faces, r);
+  ReportProgress(progress, 0.9);
   MapRemovedFaces(faces, repeats, firstFace, r);
   MapStrayFaces(faces, firstFace, r);
   ReportProgress(progress, 1.0);

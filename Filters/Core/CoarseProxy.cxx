@@ -3,6 +3,7 @@
 // transfer of proxy fields back to the mesh. See meshseg/CoarseProxy.h.
 #include "meshseg/CoarseProxy.h"
 
+#include "meshseg/Parallel.h"
 #include "meshseg/UnionFind.h"
 
 #include <algorithm>
@@ -252,7 +253,7 @@ CoarseProxy BuildCoarseProxy(
 }
 
 std::vector<double> TransferToMesh(const CoarseProxy& proxy, const TriMeshTopology& topo,
-  const Points& V, const std::vector<double>& values)
+  const Points& V, const std::vector<double>& values, int threads)
 {
   const Index nv = topo.NumVertices();
   const Index np = static_cast<Index>(proxy.V.rows());
@@ -286,31 +287,36 @@ std::vector<double> TransferToMesh(const CoarseProxy& proxy, const TriMeshTopolo
   }
   std::vector<double> out(static_cast<std::size_t>(nv), 0.0);
   std::vector<char> known(static_cast<std::size_t>(nv), 0);
+  ParallelFor(nv, 1 << 14, threads, [&](const ParallelChunk& chunk) {
+    for (Index v = chunk.Begin; v < chunk.End; ++v)
+    {
+      const Index p = proxy.ProxyVertexOf[v];
+      if (p < 0)
+      {
+        continue;
+      }
+      double bestDist = std::numeric_limits<double>::infinity();
+      for (Index i = offsets[p]; i < offsets[p + 1]; ++i)
+      {
+        const Index f = faces[i];
+        std::array<double, 3> w;
+        const double d = ClosestOnTriangle(V.row(v), proxy.V.row(proxy.F(f, 0)),
+          proxy.V.row(proxy.F(f, 1)), proxy.V.row(proxy.F(f, 2)), w);
+        if (d < bestDist)
+        {
+          bestDist = d;
+          out[v] = w[0] * values[proxy.F(f, 0)] + w[1] * values[proxy.F(f, 1)] +
+            w[2] * values[proxy.F(f, 2)];
+        }
+      }
+      known[v] = offsets[p] < offsets[p + 1] ? 1 : 0;
+    }
+  });
   std::vector<Index> frontier;
   for (Index v = 0; v < nv; ++v)
   {
-    const Index p = proxy.ProxyVertexOf[v];
-    if (p < 0)
+    if (known[v])
     {
-      continue;
-    }
-    double bestDist = std::numeric_limits<double>::infinity();
-    for (Index i = offsets[p]; i < offsets[p + 1]; ++i)
-    {
-      const Index f = faces[i];
-      std::array<double, 3> w;
-      const double d = ClosestOnTriangle(V.row(v), proxy.V.row(proxy.F(f, 0)),
-        proxy.V.row(proxy.F(f, 1)), proxy.V.row(proxy.F(f, 2)), w);
-      if (d < bestDist)
-      {
-        bestDist = d;
-        out[v] = w[0] * values[proxy.F(f, 0)] + w[1] * values[proxy.F(f, 1)] +
-          w[2] * values[proxy.F(f, 2)];
-      }
-    }
-    if (offsets[p] < offsets[p + 1])
-    {
-      known[v] = 1;
       frontier.push_back(v);
     }
   }

@@ -302,6 +302,7 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
     res.MaxDirection.setZero(nv, 3);
   }
 
+  ReportProgress(progress, 0.0);
   // Each worker's ring search state: visited stamps (= current vertex id)
   // and the ring buffer with level boundaries.
   struct Scratch

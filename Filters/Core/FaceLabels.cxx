@@ -67,7 +67,8 @@ std::vector<RegionBoundary> LabelBoundaries(const TriMeshTopology& topo, const s
   return boundaries;
 }
 
-void ConnectFaceSegments(const TriMeshTopology& topo, Index nlabels, std::vector<Index>& flab)
+void ConnectFaceSegments(
+  const TriMeshTopology& topo, Index nlabels, std::vector<Index>& flab, const ProgressCallback& progress)
 {
   const Index nf = topo.NumFaces();
   const Index ne = topo.NumEdges();
@@ -87,8 +88,10 @@ void ConnectFaceSegments(const TriMeshTopology& topo, Index nlabels, std::vector
       }
     }
   }
+  ReportProgress(progress, 0.4);
   std::vector<Index> fpiece;
   const Index nfp = NumberPieces(uf, nf, fpiece);
+  ReportProgress(progress, 0.7);
   std::vector<double> fpArea(static_cast<size_t>(nfp), 0.0);
   std::vector<Index> fpLabel(static_cast<size_t>(nfp), -1);
   for (Index f = 0; f < nf; ++f)

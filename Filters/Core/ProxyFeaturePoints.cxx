@@ -60,7 +60,7 @@ FeaturePointResult ComputeFeaturePointsOnProxy(const TriMeshTopology& topo, cons
 
   FeaturePointResult out;
   out.ProxyFaces = static_cast<Index>(proxy.F.rows());
-  out.AverageGeodesicDistance = TransferToMesh(proxy, topo, V, coarse.AverageGeodesicDistance);
+  out.AverageGeodesicDistance = TransferToMesh(proxy, topo, V, coarse.AverageGeodesicDistance, options.NumberOfThreads);
   out.NormalizedAverageGeodesicDistance = NormalizedPerComponent(topo, out.AverageGeodesicDistance);
   out.FeaturePoint.assign(static_cast<std::size_t>(topo.NumVertices()), 0);
   for (std::size_t p = 0; p < coarse.FeaturePoint.size(); ++p)

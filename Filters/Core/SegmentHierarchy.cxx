@@ -422,15 +422,17 @@ std::vector<SegmentMerge> BuildMergeOrder(const TriMeshTopology& topo, const Poi
   RegionGraph graph(n);
   std::vector<double> convexBend(static_cast<std::size_t>(n), 0.0);
   std::vector<RegionBoundary> boundaries =
-    FineBoundaries(topo, V, fine, segmentComponentArea, options.MergeBendRadius, options.NumberOfThreads, progress,
-      convexBend);
+    FineBoundaries(topo, V, fine, segmentComponentArea, options.MergeBendRadius, options.NumberOfThreads,
+      SubRange(progress, 0.0, 0.8), convexBend);
   graph.Build(boundaries);
   BoundaryWidening widening(topo, V, fine.FaceLabels, n, ThinPartWidening);
+  ReportProgress(progress, 0.85);
 
   std::vector<SegmentMerge> order;
   automaticMerges = -1;
   for (;;)
   {
+    ReportProgress(progress, 0.85 + 0.15 * static_cast<double>(order.size()) / static_cast<double>(std::max<Index>(n, 1)));
     SegmentMerge m;
     const Index small = SmallestRegionBelow(graph, area, threshold);
     if (small >= 0)

@@ -141,12 +141,17 @@ SegmentationResult SegmentMesh(const TriMeshTopology& topo, const Points& V,
   ReportProgress(progress, 0.0);
 
   // Eqs. 10-14 per edge, then the assignment (clustering step 1).
-  const EdgeCosts edges = ComputeEdgeCosts(topo, V, curvature, options);
-  SeedAssignment assignment = AssignToSeeds(topo, edges.Cost, seeds, options.Path, progress);
+  SeedAssignment assignment;
+  {
+    const EdgeCosts edges = ComputeEdgeCosts(topo, V, curvature, options);
+    ReportProgress(progress, 0.02);
+    assignment = AssignToSeeds(topo, edges.Cost, seeds, options.Path, SubRange(progress, 0.02, 1.0));
+  }
   ReportProgress(progress, 0.85);
   // Step 2 and the face labels of step 5: the fine, connected segments.
-  const SegmentLabels fine =
-    LabelFaces(topo, ConnectSegments(topo, assignment, seeds), assignment.Cost);
+  VertexSegments connected = ConnectSegments(topo, assignment, seeds);
+  ReportProgress(progress, 0.87);
+  const SegmentLabels fine = LabelFaces(topo, connected, assignment.Cost);
   ReportProgress(progress, 0.9);
   // Steps 3-4 as a merge order, cut automatically or at the requested count.
   SegmentationResult result;
@@ -158,7 +163,7 @@ SegmentationResult SegmentMesh(const TriMeshTopology& topo, const Points& V,
     result.FineSegmentSeed.push_back(i >= 0 ? seeds[i] : -1);
   }
   ReportProgress(progress, 0.97);
-  RecutSegmentation(topo, V, result, seeds, options);
+  RecutSegmentation(topo, V, result, seeds, options, SubRange(progress, 0.97, 1.0));
   ReportProgress(progress, 1.0);
   return result;
 }
@@ -185,7 +190,7 @@ void CutSegmentation(SegmentationResult& result, const std::vector<Index>& seeds
 }
 
 void RefineSegmentation(const TriMeshTopology& topo, const Points& V, SegmentationResult& result, int rings,
-  double absorbBelow)
+  double absorbBelow, const ProgressCallback& progress)
 {
   if (rings < 0)
   {
@@ -199,8 +204,8 @@ void RefineSegmentation(const TriMeshTopology& topo, const Points& V, Segmentati
   SegmentLabels labels{ std::move(result.VertexLabels), std::move(result.FaceLabels), {} };
   labels.SeedIndex.resize(static_cast<size_t>(result.NumberOfSegments));
   std::iota(labels.SeedIndex.begin(), labels.SeedIndex.end(), Index(0));
-  RefineBoundaries(topo, V, labels, rings);
-  if (AbsorbSmallSegments(topo, labels, absorbBelow) > 0)
+  RefineBoundaries(topo, V, labels, rings, SubRange(progress, 0.0, 0.7));
+  if (AbsorbSmallSegments(topo, labels, absorbBelow, SubRange(progress, 0.7, 1.0)) > 0)
   {
     std::vector<Index> seeds;
     for (Index before : labels.SeedIndex)
@@ -215,12 +220,13 @@ void RefineSegmentation(const TriMeshTopology& topo, const Points& V, Segmentati
 }
 
 void RecutSegmentation(const TriMeshTopology& topo, const Points& V, SegmentationResult& result,
-  const std::vector<Index>& seeds, const SegmentationOptions& options)
+  const std::vector<Index>& seeds, const SegmentationOptions& options, const ProgressCallback& progress)
 {
   CutSegmentation(result, seeds, options.NumberOfSegments);
+  ReportProgress(progress, 0.1);
   // An exact count keeps the segments the refinement thins out.
   RefineSegmentation(topo, V, result, options.BoundaryRefinementRings,
-    options.NumberOfSegments == 0 ? options.MinimumSegmentAreaFraction : 0.0);
+    options.NumberOfSegments == 0 ? options.MinimumSegmentAreaFraction : 0.0, SubRange(progress, 0.1, 1.0));
 }
 
 } // namespace meshseg

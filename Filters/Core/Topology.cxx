@@ -41,9 +41,9 @@ TriMeshTopology::TriMeshTopology(const Points& V, const Triangles& F, const Prog
   ReportProgress(progress, 0.5);
   BuildComponents(F);
   ReportProgress(progress, 0.6);
-  Orient(V, F);
+  Orient(V, F, SubRange(progress, 0.6, 0.8));
   ReportProgress(progress, 0.8);
-  BuildGeometry(V, threads);
+  BuildGeometry(V, threads, SubRange(progress, 0.8, 1.0));
   ReportProgress(progress, 1.0);
 }
 
@@ -102,6 +102,7 @@ void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F, int thread
     }
   }
   std::partial_sum(start.begin(), start.end(), start.begin());
+  ReportProgress(progress, 0.15);
   std::vector<std::uint64_t> sides(nh);
   {
     std::vector<size_t> next(start.begin(), start.end() - 1);
@@ -136,8 +137,10 @@ void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F, int thread
   std::partial_sum(chunkEdges.begin(), chunkEdges.end(), chunkEdges.begin());
 
   const Index ne = chunkEdges.back();
+  // Allocations of this size take a noticeable time of their own.
   FaceEdges.assign(nh, -1);
   EdgeVerts.resize(static_cast<size_t>(ne));
+  ReportProgress(progress, 0.65);
   EFOffsets.resize(static_cast<size_t>(ne) + 1);
   EFFaces.resize(nh);
   EdgeLengths.resize(static_cast<size_t>(ne));
@@ -172,7 +175,7 @@ void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F, int thread
       boundary[chunk.Number] += (faces == 1);
       nonManifold[chunk.Number] += (faces > 2);
     }
-  }, SubRange(progress, 0.6, 0.8));
+  }, SubRange(progress, 0.7, 0.8));
   NumBoundary = std::accumulate(boundary.begin(), boundary.end(), Index(0));
   NumNonManifold = std::accumulate(nonManifold.begin(), nonManifold.end(), Index(0));
 
@@ -186,8 +189,10 @@ void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F, int thread
     ++RingOffsets[ev[1] + 1];
   }
   std::partial_sum(RingOffsets.begin(), RingOffsets.end(), RingOffsets.begin());
+  ReportProgress(progress, 0.82);
   RingVerts.resize(2 * static_cast<size_t>(ne));
   RingEdges.resize(2 * static_cast<size_t>(ne));
+  ReportProgress(progress, 0.85);
   std::vector<Index> fill(RingOffsets.begin(), RingOffsets.end() - 1);
   for (Index e = 0; e < ne; ++e)
   {
@@ -198,6 +203,7 @@ void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F, int thread
     RingEdges[fill[b]++] = e;
   }
 
+  ReportProgress(progress, 0.9);
   // Vertex-face CSR (counting sort: faces come out in increasing id).
   VFOffsets.assign(static_cast<size_t>(NumV) + 1, 0);
   for (Index f = 0; f < NumF; ++f)
@@ -208,6 +214,7 @@ void TriMeshTopology::BuildEdges(const Points& V, const Triangles& F, int thread
     }
   }
   std::partial_sum(VFOffsets.begin(), VFOffsets.end(), VFOffsets.begin());
+  ReportProgress(progress, 0.95);
   VFFaces.resize(nh);
   fill.assign(VFOffsets.begin(), VFOffsets.end() - 1);
   for (Index f = 0; f < NumF; ++f)
@@ -284,7 +291,7 @@ void TriMeshTopology::BuildComponents(const Triangles& F)
   }
 }
 
-void TriMeshTopology::Orient(const Points& V, const Triangles& F)
+void TriMeshTopology::Orient(const Points& V, const Triangles& F, const ProgressCallback& progress)
 {
   OFaces = F;
   FaceFlipped.assign(NumF, 0);
@@ -315,6 +322,7 @@ void TriMeshTopology::Orient(const Points& V, const Triangles& F)
     return rim * rim < area;
   };
   Index numPatches = 0;
+  Index visited = 0;
   for (Index seed = 0; seed < NumF; ++seed)
   {
     if (patch[seed] >= 0)
@@ -330,6 +338,10 @@ void TriMeshTopology::Orient(const Points& V, const Triangles& F)
     for (size_t qi = 0; qi < queue.size(); ++qi)
     {
       const Index f = queue[qi];
+      if (++visited % 65536 == 0)
+      {
+        ReportProgress(progress, static_cast<double>(visited) / static_cast<double>(NumF));
+      }
       const Index* tf = OFaces.row(f).data();
       for (int k = 0; k < 3; ++k)
       {
@@ -410,7 +422,7 @@ void TriMeshTopology::Orient(const Points& V, const Triangles& F)
   }
 }
 
-void TriMeshTopology::BuildGeometry(const Points& V, int threads)
+void TriMeshTopology::BuildGeometry(const Points& V, int threads, const ProgressCallback& progress)
 {
   FNormals.resize(NumF, 3);
   FAreas.resize(NumF);
@@ -430,7 +442,7 @@ void TriMeshTopology::BuildGeometry(const Points& V, int threads)
       FAreas[f] = 0.5 * n2;
       FNormals.row(f) = n2 > 0.0 ? Eigen::RowVector3d(c / n2) : Eigen::RowVector3d::Zero();
     }
-  });
+  }, SubRange(progress, 0.0, 0.5));
   // Each vertex adds its faces' area vectors and areas in increasing face
   // order (VertexFaces): the same sums on any thread count.
   ParallelFor(NumV, 1 << 16, threads, [&](const ParallelChunk& chunk) {
@@ -454,7 +466,7 @@ void TriMeshTopology::BuildGeometry(const Points& V, int threads)
       }
       VMeanEdge[v] = re.empty() ? 0.0 : s / re.size();
     }
-  });
+  }, SubRange(progress, 0.5, 1.0));
 }
 
 std::vector<double> ComponentAreas(const TriMeshTopology& topo)

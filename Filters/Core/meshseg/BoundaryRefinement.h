@@ -47,8 +47,11 @@ constexpr double ConvexEta = 0.2;
  * @param labels  the segmentation; its number of segments is unchanged.
  * @param rings   the band's half-width in face rings (>= 1; 0 leaves the
  *                labels as they are).
+ * @param progress  optional; after each pair of neighbouring segments;
+ *                returning false throws meshseg::Aborted.
  */
-void RefineBoundaries(const TriMeshTopology& topo, const Points& V, SegmentLabels& labels, int rings);
+void RefineBoundaries(
+  const TriMeshTopology& topo, const Points& V, SegmentLabels& labels, int rings, const ProgressCallback& progress = {});
 
 /**
  * Segments whose area is below `fraction` of their connected component's
@@ -59,7 +62,8 @@ void RefineBoundaries(const TriMeshTopology& topo, const Points& V, SegmentLabel
  * short neck between a head and a body). 0 leaves the labels as they are.
  * @return the number of segments removed.
  */
-Index AbsorbSmallSegments(const TriMeshTopology& topo, SegmentLabels& labels, double fraction);
+Index AbsorbSmallSegments(
+  const TriMeshTopology& topo, SegmentLabels& labels, double fraction, const ProgressCallback& progress = {});
 
 } // namespace meshseg
 

@@ -88,11 +88,13 @@ CoarseProxy BuildCoarseProxy(const TriMeshTopology& topo, const Points& V, Index
  * @param[in] topo    topology of the mesh.
  * @param[in] V       mesh vertex positions.
  * @param[in] values  one value per proxy vertex.
+ * @param[in] threads threads of the closest-point search (ResolveThreadCount);
+ *                    the result does not depend on it.
  * @return one value per mesh vertex.
  * @throws meshseg::Error when the sizes do not match.
  */
 std::vector<double> TransferToMesh(const CoarseProxy& proxy, const TriMeshTopology& topo,
-  const Points& V, const std::vector<double>& values);
+  const Points& V, const std::vector<double>& values, int threads = 0);
 
 } // namespace meshseg
 

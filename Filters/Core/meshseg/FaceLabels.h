@@ -52,8 +52,10 @@ LabelAreas AreasOfLabels(const TriMeshTopology& topo, const std::vector<Index>& 
 
 /// Each of the `nlabels` labels of `flab` keeps its face-connected piece of
 /// largest area (ties: smallest face id); the other pieces join the
-/// neighbouring piece sharing the longest edge length.
-void ConnectFaceSegments(const TriMeshTopology& topo, Index nlabels, std::vector<Index>& flab);
+/// neighbouring piece sharing the longest edge length. `progress`, optional,
+/// is called between its passes; returning false throws meshseg::Aborted.
+void ConnectFaceSegments(
+  const TriMeshTopology& topo, Index nlabels, std::vector<Index>& flab, const ProgressCallback& progress = {});
 
 /// A (non-isolated) vertex whose label `vlab` appears on none of its faces
 /// takes the label of the largest incident face area (ties: smaller label):

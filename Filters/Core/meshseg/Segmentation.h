@@ -146,8 +146,8 @@ void CutSegmentation(SegmentationResult& result, const std::vector<Index>& seeds
  * labels for that count.
  * @throws meshseg::Error when rings < 0.
  */
-void RefineSegmentation(
-  const TriMeshTopology& topo, const Points& V, SegmentationResult& result, int rings, double absorbBelow);
+void RefineSegmentation(const TriMeshTopology& topo, const Points& V, SegmentationResult& result, int rings,
+  double absorbBelow, const ProgressCallback& progress = {});
 
 /**
  * The labels SegmentMesh gives with `options` (its NumberOfSegments,
@@ -157,7 +157,7 @@ void RefineSegmentation(
  * change of the count alone is applied without segmenting again.
  */
 void RecutSegmentation(const TriMeshTopology& topo, const Points& V, SegmentationResult& result,
-  const std::vector<Index>& seeds, const SegmentationOptions& options);
+  const std::vector<Index>& seeds, const SegmentationOptions& options, const ProgressCallback& progress = {});
 
 /**
  * Segments a mesh by growing one segment from each seed (see the file

@@ -192,8 +192,8 @@ private:
   void Validate(const Points& V, const Triangles& F) const;
   void BuildEdges(const Points& V, const Triangles& F, int threads, const ProgressCallback& progress);
   void BuildComponents(const Triangles& F);
-  void Orient(const Points& V, const Triangles& F);
-  void BuildGeometry(const Points& V, int threads);
+  void Orient(const Points& V, const Triangles& F, const ProgressCallback& progress);
+  void BuildGeometry(const Points& V, int threads, const ProgressCallback& progress);
 
   Index NumV = 0;
   Index NumF = 0;
