@@ -64,7 +64,7 @@ const OptionTable& SegmentationOptions()
         "0 (always full resolution) or an integer of at least 8", std::to_string(d->GetProxyFaces())),
       Flag("--agd-all", "average geodesic distance from every vertex (slow; the paper's reading)"),
       Valued("--geodesic", "exact|heat|dijkstra", "geodesic distance method", methods[d->GetGeodesicMethod()]),
-      Integer("--threads", "N", "threads", 0, 64, "an integer from 0 (automatic) to 64",
+      Integer("--threads", "N", "threads of the stages that share out their work (the result is the same)", 0, 64, "an integer from 0 (automatic) to 64",
         std::to_string(d->GetNumberOfThreads())),
       Integer("--sample-seeds", "N", "farthest-point seeds beside the paper's, merged back by the hierarchy", 0,
         1000, "an integer from 0 to 1000", std::to_string(d->GetNumberOfSampleSeeds())),

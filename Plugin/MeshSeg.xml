@@ -713,7 +713,7 @@
                          command="SetNumberOfThreads" number_of_elements="1" default_values="0"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="64" />
-        <Documentation>Threads of the geodesic solver: 0 automatic (two on a machine with two cores or more), 1 none. The heat method factorises its systems and solves blocks of sample fields concurrently; the result does not depend on it.</Documentation>
+        <Documentation>Threads of every stage that shares out its work: 0 automatic (two on a machine with two cores or more), 1 none. The topology, the curvature fits, the geodesic solver, the edge costs and the segment boundaries' measurements run in parallel; the result does not depend on it.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfRings" label="Number Of Rings"
                          command="SetNumberOfRings" number_of_elements="1" default_values="2"
