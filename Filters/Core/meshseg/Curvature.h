@@ -44,7 +44,8 @@
  *
  * Special cases (never NaN or infinity in the output):
  *  - a vertex whose neighbourhood gives fewer than 5 usable points (or a
- *    rank-deficient 5-term fit) is retried with one more ring (up to
+ *    rank-deficient 5-term fit: the normal equations' smallest pivot of a
+ *    pivoted LDL^T under 1e-9 of the largest) is retried with one more ring (up to
  *    NumberOfRings + 1, e.g. three rings by default); if that still fails, a 3-term
  *    fit z = a x^2 + b x y + c y^2 (no linear terms) is tried (needs rank 3);
  *    if that fails too, or the vertex has no usable normal (isolated vertex,
