@@ -93,8 +93,8 @@ bool FitQuadric(const Neighbourhood& nb, bool linear, const Eigen::Vector3d& t1,
   Eigen::Matrix<double, 5, 1> coef = Eigen::Matrix<double, 5, 1>::Zero();
   if (linear)
   {
-    // Pivoted LDL^T: its pivots measure the rank as the eigenvalues do, at
-    // a tenth of the cost of the eigen decomposition.
+    // Pivoted LDL^T: its pivots measure the rank as the eigenvalues do, for
+    // much less work than an eigen decomposition.
     const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(M);
     const auto d = ldlt.vectorD().cwiseAbs();
     if (ldlt.info() != Eigen::Success || !(d.minCoeff() > kRankTolerance * d.maxCoeff()))
@@ -152,15 +152,25 @@ bool FitQuadric(const Neighbourhood& nb, bool linear, const Eigen::Vector3d& t1,
     dmin.squaredNorm() > 0.5 && dmax.squaredNorm() > 0.5;
 }
 
-/**
- * The curvatures of vertex v into `res` (its entries only); `stamp` (#V, no
- * entry equal to v on entry), `ring` and `nb` are the caller's scratch, and
- * the fallbacks taken are counted in widened, reduced and failed.
- */
-void FitVertex(const TriMeshTopology& topo, const Points& V, const CurvatureOptions& options, Index v,
-  std::vector<Index>& stamp, std::vector<Index>& ring, Neighbourhood& nb, Index& widened, Index& reduced,
-  Index& failed, CurvatureResult& res)
+/// One worker's ring search state: visited stamps (#V, the vertex whose
+/// rings stamped them), the ring buffer, the neighbourhood, and the counts
+/// of the fallbacks it took.
+struct FitScratch
 {
+  std::vector<Index> Stamp;
+  std::vector<Index> Ring;
+  Neighbourhood Nb;
+  Index Widened = 0, Reduced = 0, Failed = 0;
+};
+
+/// The curvatures of vertex v into `res` (its entries only), with the
+/// caller's scratch `s` (no stamp equal to v on entry).
+void FitVertex(const TriMeshTopology& topo, const Points& V, const CurvatureOptions& options, Index v,
+  FitScratch& s, CurvatureResult& res)
+{
+  std::vector<Index>& stamp = s.Stamp;
+  std::vector<Index>& ring = s.Ring;
+  Neighbourhood& nb = s.Nb;
   const Points& normals = topo.VertexNormals();
   Eigen::Vector3d n = normals.row(v).transpose();
   const bool hasNormal = n.allFinite() && n.squaredNorm() > 0.25;
@@ -234,7 +244,7 @@ void FitVertex(const TriMeshTopology& topo, const Points& V, const CurvatureOpti
       ok = FitQuadric(nb, options.FitLinearTerms, t1, t2, n, kmin, kmax, dmin, dmax);
       if (ok)
       {
-        ++widened;
+        ++s.Widened;
       }
       else if (options.FitLinearTerms)
       {
@@ -242,14 +252,14 @@ void FitVertex(const TriMeshTopology& topo, const Points& V, const CurvatureOpti
         ok = FitQuadric(nb, false, t1, t2, n, kmin, kmax, dmin, dmax);
         if (ok)
         {
-          ++reduced;
+          ++s.Reduced;
         }
       }
     }
   }
   if (!ok)
   {
-    ++failed;
+    ++s.Failed;
     kmin = kmax = 0.0;
     dmin = t1;
     dmax = t2;
@@ -306,28 +316,19 @@ CurvatureResult ComputeCurvatures(const TriMeshTopology& topo, const Points& V,
   }
 
   ReportProgress(progress, 0.0);
-  // Each worker's ring search state: visited stamps (= current vertex id)
-  // and the ring buffer with level boundaries.
-  struct Scratch
-  {
-    std::vector<Index> Stamp;
-    std::vector<Index> Ring;
-    Neighbourhood Nb;
-    Index Widened = 0, Reduced = 0, Failed = 0;
-  };
-  std::vector<Scratch> scratch(static_cast<std::size_t>(ResolveThreadCount(options.NumberOfThreads)));
+  std::vector<FitScratch> scratch(static_cast<std::size_t>(ResolveThreadCount(options.NumberOfThreads)));
   ParallelFor(nv, 4096, options.NumberOfThreads, [&](const ParallelChunk& chunk) {
-    Scratch& s = scratch[static_cast<std::size_t>(chunk.Worker)];
+    FitScratch& s = scratch[static_cast<std::size_t>(chunk.Worker)];
     if (s.Stamp.empty())
     {
       s.Stamp.assign(static_cast<std::size_t>(nv), -1);
     }
     for (Index v = chunk.Begin; v < chunk.End; ++v)
     {
-      FitVertex(topo, V, options, v, s.Stamp, s.Ring, s.Nb, s.Widened, s.Reduced, s.Failed, res);
+      FitVertex(topo, V, options, v, s, res);
     }
   }, progress);
-  for (const Scratch& s : scratch)
+  for (const FitScratch& s : scratch)
   {
     res.NumWidened += s.Widened;
     res.NumReducedFit += s.Reduced;
